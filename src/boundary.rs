@@ -1,0 +1,126 @@
+//! Slip walls by mirror ghost particles (the seed's method).
+//!
+//! Every fluid (or halo) particle closer than one kernel support to a wall is mirrored
+//! across it, with its normal velocity reversed; a particle near two (three) walls is also
+//! mirrored across both (all three) — the corner ghosts. Ghosts are rebuilt from the current
+//! positions at every force evaluation.
+
+use crate::eos::Tait;
+use crate::neighbors::Vect;
+use crate::scene::{GhostPressure, Scene};
+
+/// One plane wall of the tank.
+#[derive(Debug, Clone, Copy)]
+pub struct Wall {
+    pub axis: usize,
+    pub max_side: bool,
+    pub pos: f64,
+}
+
+/// What the pair loop needs of a neighbour: position, velocity, volume m/rho and p * volume.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
+pub struct Source<const D: usize> {
+    pub x: Vect<D>,
+    pub v: Vect<D>,
+    pub vol: f64,
+    pub pv: f64,
+}
+
+/// Id bits reserved for the ghost mask (the id of a ghost is source_id | mask).
+pub const GHOST_BITS: u32 = 6;
+
+#[derive(Debug, Clone)]
+pub struct Walls<const D: usize> {
+    pub walls: Vec<Wall>,
+    pub support: f64,
+    pub ghost_pressure: GhostPressure,
+    pub gravity: Vect<D>,
+}
+
+impl<const D: usize> Walls<D> {
+    pub fn from_scene(scene: &Scene, support: f64) -> Walls<D> {
+        let walls = scene
+            .tank
+            .walls
+            .iter()
+            .map(|w| {
+                let (axis, max_side) = w.axis_side(D).expect("validated");
+                let pos = if max_side {
+                    scene.tank.max[axis]
+                } else {
+                    scene.tank.min[axis]
+                };
+                Wall {
+                    axis,
+                    max_side,
+                    pos,
+                }
+            })
+            .collect();
+        Walls {
+            walls,
+            support,
+            ghost_pressure: scene.numerics.ghost_pressure,
+            gravity: Vect::<D>::from_fn(|k, _| scene.fluid.gravity[k]),
+        }
+    }
+
+    /// Appends the ghosts of particle (x, v, rho, id) to `out` / `out_id`.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub fn ghosts_of(
+        &self,
+        x: &Vect<D>,
+        v: &Vect<D>,
+        rho: f64,
+        id: u64,
+        mass: f64,
+        eos: &Tait,
+        out: &mut Vec<Source<D>>,
+        out_id: &mut Vec<u64>,
+    ) {
+        let mut near = [0usize; 6];
+        let mut n = 0;
+        for (w, wall) in self.walls.iter().enumerate() {
+            let d = if wall.max_side {
+                wall.pos - x[wall.axis]
+            } else {
+                x[wall.axis] - wall.pos
+            };
+            if d < self.support {
+                near[n] = w;
+                n += 1;
+            }
+        }
+        if n == 0 {
+            return;
+        }
+        let vol = mass / rho;
+        let p = eos.pressure(rho);
+        for subset in 1u32..(1 << n) {
+            let mut gx = *x;
+            let mut gv = *v;
+            let mut mask = 0u64;
+            for (b, &w) in near[..n].iter().enumerate() {
+                if subset & (1 << b) != 0 {
+                    let wall = self.walls[w];
+                    gx[wall.axis] = 2.0 * wall.pos - gx[wall.axis];
+                    gv[wall.axis] = -gv[wall.axis];
+                    mask |= 1 << w;
+                }
+            }
+            let pg = match self.ghost_pressure {
+                GhostPressure::Mirror => p,
+                GhostPressure::Hydrostatic => p + rho * self.gravity.dot(&(gx - x)),
+            };
+            out.push(Source {
+                x: gx,
+                v: gv,
+                vol,
+                pv: pg * vol,
+            });
+            out_id.push(id | mask);
+        }
+    }
+}

@@ -1,0 +1,23 @@
+//! Houle: weakly-compressible SPH for coastal engineering, with a C ABI.
+//!
+//! The physics follows Cherfils, Blonce, Pinon & Rivoalen (2010): truncated Gaussian kernel,
+//! Tait equation of state, Runge–Kutta time stepping, mirror ghost particles on slip walls,
+//! cell-list neighbour search. See docs/ARCHITECTURE.md.
+
+pub mod boundary;
+pub mod eos;
+pub mod error;
+pub mod kernel;
+pub mod neighbors;
+pub mod parallel;
+pub mod probe;
+pub mod scene;
+pub mod simulation;
+pub mod solver;
+pub mod terms;
+pub mod vtk;
+
+pub use error::{HouleError, Result};
+pub use scene::Scene;
+pub use simulation::Simulation;
+pub use solver::{Solver, Stats};

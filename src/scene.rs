@@ -1,0 +1,526 @@
+//! The scene: what is modelled, as plain data read from TOML and validated.
+//!
+//! Every key is documented in docs/SCENE.md. Unknown keys are errors, and validation names
+//! the offending key and value, so a typo cannot silently change the physics.
+
+use crate::error::{HouleError, Result};
+use serde::Deserialize;
+use std::path::Path;
+
+/// A whole scene file.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Scene {
+    /// Number of space dimensions, 2 or 3.
+    pub dim: usize,
+    /// Physical time (s) at which the runner stops.
+    pub end_time: f64,
+    pub fluid: Fluid,
+    pub numerics: Numerics,
+    pub tank: Tank,
+    #[serde(default)]
+    pub fluid_box: Vec<FluidBox>,
+    #[serde(default)]
+    pub probe: Vec<ProbeSpec>,
+    #[serde(default)]
+    pub output: Output,
+}
+
+/// Properties of the liquid and of the weakly-compressible model.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Fluid {
+    #[serde(default = "default_rest_density")]
+    pub rest_density: f64,
+    /// Gravity vector (m/s²), `dim` components.
+    pub gravity: Vec<f64>,
+    /// c0 = sound_speed_factor * sqrt(2 |g| reference_depth).
+    #[serde(default = "default_sound_speed_factor")]
+    pub sound_speed_factor: f64,
+    /// Depth (m) that sets the speed of sound.
+    pub reference_depth: f64,
+    /// Tait exponent gamma.
+    #[serde(default = "default_gamma")]
+    pub eos_exponent: f64,
+    /// Start each fluid box in hydrostatic equilibrium (pressure from the top of its box).
+    #[serde(default = "default_true")]
+    pub hydrostatic_init: bool,
+}
+
+/// Kernel families.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum KernelKind {
+    /// The seed's Gaussian, truncated at 3h and shifted to reach zero there.
+    Gaussian,
+    /// Wendland C2 (support 2h).
+    Wendland,
+    /// Monaghan & Lattanzio cubic spline (support 2h).
+    Cubic,
+}
+
+/// Time integrators.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum IntegratorKind {
+    /// Midpoint Runge–Kutta of order 2 (the seed's), 2 force evaluations per step.
+    Rk2,
+    /// Classical Runge–Kutta of order 4, 4 evaluations per step.
+    Rk4,
+    /// Symplectic position-Verlet predictor–corrector, 2 evaluations per step.
+    Symplectic,
+    /// Verlet with a corrective Euler step every `verlet_correction_interval` steps, 1 evaluation per step.
+    Verlet,
+}
+
+/// Viscous term.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(rename_all = "lowercase")]
+pub enum Viscosity {
+    /// Inviscid (Euler).
+    None,
+    /// Monaghan (1992) artificial viscosity with coefficient alpha.
+    Artificial(f64),
+}
+
+/// Density diffusion term.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq)]
+#[serde(rename_all = "lowercase")]
+pub enum DensityDiffusion {
+    None,
+    /// delta-SPH of Molteni & Colagrossi (2009) with coefficient delta.
+    Delta(f64),
+}
+
+/// How a mirror ghost's pressure is set.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum GhostPressure {
+    /// The source particle's pressure (the seed's choice).
+    Mirror,
+    /// The source particle's pressure plus the hydrostatic difference rho g . (x_ghost - x_source).
+    Hydrostatic,
+}
+
+/// Discretisation and numerical options.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Numerics {
+    /// Initial particle spacing (m).
+    pub dx: f64,
+    #[serde(default = "default_kernel")]
+    pub kernel: KernelKind,
+    #[serde(default = "default_h_over_dx")]
+    pub h_over_dx: f64,
+    #[serde(default = "default_integrator")]
+    pub integrator: IntegratorKind,
+    /// Acoustic Courant number: dt <= cfl * h / (c0 + max |u|).
+    #[serde(default = "default_cfl")]
+    pub cfl: f64,
+    #[serde(default = "default_viscosity")]
+    pub viscosity: Viscosity,
+    #[serde(default = "default_diffusion")]
+    pub density_diffusion: DensityDiffusion,
+    #[serde(default = "default_ghost_pressure")]
+    pub ghost_pressure: GhostPressure,
+    /// Steps between the corrective Euler steps of the Verlet integrator.
+    #[serde(default = "default_verlet_interval")]
+    pub verlet_correction_interval: u32,
+    /// Steps between reorderings of the particle arrays by cell (memory locality).
+    #[serde(default = "default_reorder_interval")]
+    pub reorder_interval: u32,
+    /// The step fails when some particle has |rho/rho0 - 1| above this.
+    #[serde(default = "default_density_limit")]
+    pub density_drift_limit: f64,
+}
+
+/// Names of the tank's faces. 2D: left/right (x), bottom/top (y). 3D: left/right (x),
+/// front/back (y), bottom/top (z).
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq, Hash)]
+#[serde(rename_all = "lowercase")]
+pub enum WallName {
+    Left,
+    Right,
+    Bottom,
+    Top,
+    Front,
+    Back,
+}
+
+impl WallName {
+    /// (axis, is_max_side) of this face in `dim` dimensions, or None when the face does not exist.
+    pub fn axis_side(self, dim: usize) -> Option<(usize, bool)> {
+        match (self, dim) {
+            (WallName::Left, _) => Some((0, false)),
+            (WallName::Right, _) => Some((0, true)),
+            (WallName::Bottom, 2) => Some((1, false)),
+            (WallName::Top, 2) => Some((1, true)),
+            (WallName::Front, 3) => Some((1, false)),
+            (WallName::Back, 3) => Some((1, true)),
+            (WallName::Bottom, 3) => Some((2, false)),
+            (WallName::Top, 3) => Some((2, true)),
+            _ => None,
+        }
+    }
+    pub fn as_str(self) -> &'static str {
+        match self {
+            WallName::Left => "left",
+            WallName::Right => "right",
+            WallName::Bottom => "bottom",
+            WallName::Top => "top",
+            WallName::Front => "front",
+            WallName::Back => "back",
+        }
+    }
+}
+
+/// The rectangular tank. Listed walls are slip walls (mirror ghosts); missing walls are open.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Tank {
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+    #[serde(default)]
+    pub walls: Vec<WallName>,
+}
+
+/// A block of fluid filled with particles on a Cartesian lattice of spacing dx.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct FluidBox {
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+    /// Initial velocity (m/s), zero by default.
+    #[serde(default)]
+    pub velocity: Option<Vec<f64>>,
+}
+
+/// Probe kinds.
+#[derive(Debug, Clone, Copy, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum ProbeKind {
+    /// SPH-interpolated pressure (Pa) at `position`; on a wall it reads the wall pressure.
+    Pressure,
+    /// Largest x (m) reached by the fluid.
+    Front,
+    /// Free-surface height (m) above the tank bottom at horizontal position `x`.
+    Elevation,
+}
+
+/// A numerical probe sampled every `output.probe_interval`.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ProbeSpec {
+    pub name: String,
+    pub kind: ProbeKind,
+    /// For `pressure`: the point.
+    #[serde(default)]
+    pub position: Option<Vec<f64>>,
+    /// For `elevation`: the horizontal coordinate (2D: x). In 3D give `position` = [x, y].
+    #[serde(default)]
+    pub x: Option<f64>,
+}
+
+/// What the runner writes.
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// Seconds between probe samples (rows of probes.csv).
+    #[serde(default = "default_probe_interval")]
+    pub probe_interval: f64,
+    /// Seconds between VTK snapshots of the particles; absent means none.
+    #[serde(default)]
+    pub vtk_interval: Option<f64>,
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Output {
+            probe_interval: default_probe_interval(),
+            vtk_interval: None,
+        }
+    }
+}
+
+fn default_rest_density() -> f64 {
+    1000.0
+}
+fn default_sound_speed_factor() -> f64 {
+    10.0
+}
+fn default_gamma() -> f64 {
+    7.0
+}
+fn default_true() -> bool {
+    true
+}
+fn default_kernel() -> KernelKind {
+    KernelKind::Gaussian
+}
+fn default_h_over_dx() -> f64 {
+    1.33
+}
+fn default_integrator() -> IntegratorKind {
+    IntegratorKind::Rk2
+}
+fn default_cfl() -> f64 {
+    0.2
+}
+fn default_viscosity() -> Viscosity {
+    Viscosity::None
+}
+fn default_diffusion() -> DensityDiffusion {
+    DensityDiffusion::None
+}
+fn default_ghost_pressure() -> GhostPressure {
+    GhostPressure::Mirror
+}
+fn default_verlet_interval() -> u32 {
+    40
+}
+fn default_reorder_interval() -> u32 {
+    20
+}
+fn default_density_limit() -> f64 {
+    0.1
+}
+fn default_probe_interval() -> f64 {
+    0.001
+}
+
+fn err<T>(msg: String) -> Result<T> {
+    Err(HouleError::Scene(msg))
+}
+
+fn check_finite(key: &str, v: f64) -> Result<()> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        err(format!("{key} = {v}: must be a finite number"))
+    }
+}
+
+fn check_positive(key: &str, v: f64) -> Result<()> {
+    check_finite(key, v)?;
+    if v > 0.0 {
+        Ok(())
+    } else {
+        err(format!("{key} = {v}: must be > 0"))
+    }
+}
+
+fn check_vec(key: &str, v: &[f64], dim: usize) -> Result<()> {
+    if v.len() != dim {
+        return err(format!(
+            "{key} = {v:?}: must have {dim} components (dim = {dim})"
+        ));
+    }
+    for (k, x) in v.iter().enumerate() {
+        check_finite(&format!("{key}[{k}]"), *x)?;
+    }
+    Ok(())
+}
+
+impl Scene {
+    /// Parses and validates a scene from TOML text.
+    pub fn from_toml_str(text: &str) -> Result<Scene> {
+        let scene: Scene = toml::from_str(text).map_err(|e| HouleError::Scene(e.to_string()))?;
+        scene.validate()?;
+        Ok(scene)
+    }
+
+    /// Reads, parses and validates a scene file.
+    pub fn from_file(path: impl AsRef<Path>) -> Result<Scene> {
+        let path = path.as_ref();
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            HouleError::Io(format!("cannot read scene file {}: {e}", path.display()))
+        })?;
+        Scene::from_toml_str(&text).map_err(|e| match e {
+            HouleError::Scene(m) => HouleError::Scene(format!("{}: {m}", path.display())),
+            other => other,
+        })
+    }
+
+    /// Checks every value; the error names the key and the value.
+    pub fn validate(&self) -> Result<()> {
+        let d = self.dim;
+        if d != 2 && d != 3 {
+            return err(format!("dim = {d}: must be 2 or 3"));
+        }
+        check_positive("end_time", self.end_time)?;
+        let f = &self.fluid;
+        check_positive("fluid.rest_density", f.rest_density)?;
+        check_vec("fluid.gravity", &f.gravity, d)?;
+        check_positive("fluid.sound_speed_factor", f.sound_speed_factor)?;
+        check_positive("fluid.reference_depth", f.reference_depth)?;
+        check_positive("fluid.eos_exponent", f.eos_exponent)?;
+        if f.gravity.iter().all(|g| *g == 0.0) {
+            return err(
+                "fluid.gravity = [0, ...]: must be non-zero (it sets the speed of sound)".into(),
+            );
+        }
+        let n = &self.numerics;
+        check_positive("numerics.dx", n.dx)?;
+        check_positive("numerics.h_over_dx", n.h_over_dx)?;
+        if !(0.5..=4.0).contains(&n.h_over_dx) {
+            return err(format!(
+                "numerics.h_over_dx = {}: must lie in [0.5, 4]",
+                n.h_over_dx
+            ));
+        }
+        check_finite("numerics.cfl", n.cfl)?;
+        if !(n.cfl > 0.0 && n.cfl <= 1.0) {
+            return err(format!("numerics.cfl = {}: must lie in (0, 1]", n.cfl));
+        }
+        if let Viscosity::Artificial(a) = n.viscosity {
+            check_finite("numerics.viscosity.artificial", a)?;
+            if a < 0.0 {
+                return err(format!("numerics.viscosity.artificial = {a}: must be >= 0"));
+            }
+        }
+        if let DensityDiffusion::Delta(a) = n.density_diffusion {
+            check_finite("numerics.density_diffusion.delta", a)?;
+            if a < 0.0 {
+                return err(format!(
+                    "numerics.density_diffusion.delta = {a}: must be >= 0"
+                ));
+            }
+        }
+        if n.verlet_correction_interval == 0 {
+            return err("numerics.verlet_correction_interval = 0: must be >= 1".into());
+        }
+        check_positive("numerics.density_drift_limit", n.density_drift_limit)?;
+        let t = &self.tank;
+        check_vec("tank.min", &t.min, d)?;
+        check_vec("tank.max", &t.max, d)?;
+        for k in 0..d {
+            if t.max[k] <= t.min[k] {
+                return err(format!(
+                    "tank.max[{k}] = {} must exceed tank.min[{k}] = {}",
+                    t.max[k], t.min[k]
+                ));
+            }
+        }
+        for (k, w) in t.walls.iter().enumerate() {
+            if w.axis_side(d).is_none() {
+                return err(format!(
+                    "tank.walls[{k}] = \"{}\": no such face in {d}D",
+                    w.as_str()
+                ));
+            }
+            if t.walls[..k].contains(w) {
+                return err(format!(
+                    "tank.walls[{k}] = \"{}\": listed twice",
+                    w.as_str()
+                ));
+            }
+        }
+        if self.fluid_box.is_empty() {
+            return err("fluid_box: the scene needs at least one [[fluid_box]]".into());
+        }
+        let tol = 1e-9
+            * (1.0
+                + t.max
+                    .iter()
+                    .chain(&t.min)
+                    .fold(0.0f64, |a, b| a.max(b.abs())));
+        for (b, fb) in self.fluid_box.iter().enumerate() {
+            check_vec(&format!("fluid_box[{b}].min"), &fb.min, d)?;
+            check_vec(&format!("fluid_box[{b}].max"), &fb.max, d)?;
+            if let Some(v) = &fb.velocity {
+                check_vec(&format!("fluid_box[{b}].velocity"), v, d)?;
+            }
+            for k in 0..d {
+                if fb.max[k] <= fb.min[k] {
+                    return err(format!(
+                        "fluid_box[{b}].max[{k}] = {} must exceed fluid_box[{b}].min[{k}] = {}",
+                        fb.max[k], fb.min[k]
+                    ));
+                }
+                if fb.min[k] < t.min[k] - tol || fb.max[k] > t.max[k] + tol {
+                    return err(format!(
+                        "fluid_box[{b}] = {:?}..{:?}: fluid outside the tank {:?}..{:?} (axis {k})",
+                        fb.min, fb.max, t.min, t.max
+                    ));
+                }
+                if (fb.max[k] - fb.min[k]) / n.dx < 1.0 - 1e-9 {
+                    return err(format!(
+                        "fluid_box[{b}]: extent {} along axis {k} is smaller than numerics.dx = {}",
+                        fb.max[k] - fb.min[k],
+                        n.dx
+                    ));
+                }
+            }
+        }
+        let mut names: Vec<&str> = Vec::new();
+        for (k, p) in self.probe.iter().enumerate() {
+            if p.name.is_empty() || p.name.contains(',') || p.name.trim() != p.name {
+                return err(format!(
+                    "probe[{k}].name = {:?}: must be non-empty, without commas or surrounding blanks",
+                    p.name
+                ));
+            }
+            if p.name == "time" || names.contains(&p.name.as_str()) {
+                return err(format!("probe[{k}].name = {:?}: already used", p.name));
+            }
+            names.push(&p.name);
+            match p.kind {
+                ProbeKind::Pressure => {
+                    let Some(pos) = &p.position else {
+                        return err(format!(
+                            "probe[{k}] ({}): kind = \"pressure\" needs position",
+                            p.name
+                        ));
+                    };
+                    check_vec(&format!("probe[{k}].position"), pos, d)?;
+                    if p.x.is_some() {
+                        return err(format!("probe[{k}].x: not used by kind = \"pressure\""));
+                    }
+                }
+                ProbeKind::Front => {
+                    if p.position.is_some() || p.x.is_some() {
+                        return err(format!(
+                            "probe[{k}] ({}): kind = \"front\" takes no position or x",
+                            p.name
+                        ));
+                    }
+                }
+                ProbeKind::Elevation => {
+                    if d == 2 {
+                        let Some(x) = p.x else {
+                            return err(format!(
+                                "probe[{k}] ({}): kind = \"elevation\" needs x",
+                                p.name
+                            ));
+                        };
+                        check_finite(&format!("probe[{k}].x"), x)?;
+                        if p.position.is_some() {
+                            return err(format!(
+                                "probe[{k}].position: in 2D an elevation probe takes x"
+                            ));
+                        }
+                    } else {
+                        let Some(pos) = &p.position else {
+                            return err(format!(
+                                "probe[{k}] ({}): in 3D kind = \"elevation\" needs position = [x, y]",
+                                p.name
+                            ));
+                        };
+                        check_vec(&format!("probe[{k}].position"), pos, 2)?;
+                    }
+                }
+            }
+        }
+        check_positive("output.probe_interval", self.output.probe_interval)?;
+        if let Some(v) = self.output.vtk_interval {
+            check_positive("output.vtk_interval", v)?;
+        }
+        Ok(())
+    }
+
+    /// Speed of sound c0 (m/s).
+    pub fn sound_speed(&self) -> f64 {
+        let g = self.fluid.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
+        self.fluid.sound_speed_factor * (2.0 * g * self.fluid.reference_depth).sqrt()
+    }
+}

@@ -1,0 +1,656 @@
+//! The simulation: particles, the assembled step pipeline and time.
+
+use crate::boundary::{GHOST_BITS, Walls};
+use crate::eos::Tait;
+use crate::error::{HouleError, Result};
+use crate::kernel::{GradTable, Kernel};
+use crate::neighbors::{Grid, Vect};
+use crate::parallel::{Exchange, Halo, Serial};
+use crate::probe;
+use crate::scene::{DensityDiffusion, IntegratorKind, ProbeKind, Scene, Viscosity};
+use crate::terms::{self, ForceFn, Neighborhood, PairParams, monaghan1992_viscosity};
+use rayon::prelude::*;
+
+/// Struct-of-arrays particle state.
+#[derive(Debug, Clone, Default)]
+pub struct State<const D: usize> {
+    pub x: Vec<Vect<D>>,
+    pub v: Vec<Vect<D>>,
+    pub rho: Vec<f64>,
+}
+
+impl<const D: usize> State<D> {
+    fn len(&self) -> usize {
+        self.x.len()
+    }
+}
+
+/// Work counters.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub steps: u64,
+    /// Force evaluations (pair-loop passes).
+    pub evaluations: u64,
+    /// Neighbours j inside the support of particle i, summed over particles and evaluations.
+    pub pair_interactions: u64,
+    /// Ghost particles at the last evaluation.
+    pub ghosts: u64,
+}
+
+/// A 2D or 3D solver built from a scene.
+pub struct Solver<const D: usize> {
+    scene: Scene,
+    kernel: Kernel,
+    pp: PairParams<D>,
+    walls: Walls<D>,
+    exchange: Box<dyn Exchange<D>>,
+    halo: Halo<D>,
+    nb: Neighborhood<D>,
+    force: ForceFn<D>,
+    s: State<D>,
+    w: State<D>,
+    acc: Vec<Vect<D>>,
+    drho: Vec<f64>,
+    accum: State<D>,
+    ids: Vec<u64>,
+    time: f64,
+    last_dt: f64,
+    stats: Stats,
+    verlet_prev_valid: bool,
+    failed: Option<HouleError>,
+    dt_visc: f64,
+}
+
+fn lattice_counts(extent: f64, dx: f64) -> usize {
+    let r = extent / dx;
+    let n = if (r - r.round()).abs() < 1e-6 {
+        r.round()
+    } else {
+        r.floor()
+    };
+    n.max(1.0) as usize
+}
+
+impl<const D: usize> Solver<D> {
+    /// Builds the particles and the step pipeline for `scene` (validated again here).
+    pub fn new(scene: Scene) -> Result<Self> {
+        Self::with_exchange(scene, Box::new(Serial))
+    }
+
+    /// As `new`, with a given exchange layer (serial or MPI).
+    pub fn with_exchange(scene: Scene, exchange: Box<dyn Exchange<D>>) -> Result<Self> {
+        scene.validate()?;
+        if scene.dim != D {
+            return Err(HouleError::Scene(format!(
+                "dim = {}: this solver is {D}D",
+                scene.dim
+            )));
+        }
+        let num = &scene.numerics;
+        let dx = num.dx;
+        let h = num.h_over_dx * dx;
+        let kernel = Kernel::new(num.kernel, h, D);
+        let support = kernel.support();
+        let c0 = scene.sound_speed();
+        let rho0 = scene.fluid.rest_density;
+        let eos = Tait::new(rho0, c0, scene.fluid.eos_exponent);
+        let gravity = Vect::<D>::from_fn(|k, _| scene.fluid.gravity[k]);
+        let mass = rho0 * dx.powi(D as i32);
+        let alpha = match num.viscosity {
+            Viscosity::None => 0.0,
+            Viscosity::Artificial(a) => a,
+        };
+        let delta = match num.density_diffusion {
+            DensityDiffusion::None => 0.0,
+            DensityDiffusion::Delta(d) => d,
+        };
+        let viscous = alpha > 0.0;
+        let dt_visc = if viscous {
+            0.125 * h * h / monaghan1992_viscosity::effective_nu(alpha, h, c0, D)
+        } else {
+            f64::INFINITY
+        };
+        let pp = PairParams {
+            table: GradTable::new(&kernel),
+            s2: support * support,
+            h,
+            c0,
+            mass,
+            alpha,
+            delta,
+            eos,
+            gravity,
+        };
+        let force = terms::select::<D>(viscous, delta > 0.0);
+
+        // particles on a lattice in each box, hydrostatic pressure from the box top
+        let gnorm = gravity.norm();
+        let up = -gravity / gnorm;
+        let mut s = State::<D>::default();
+        let mut ids = Vec::new();
+        for fb in &scene.fluid_box {
+            let mut counts = [0usize; D];
+            for (k, c) in counts.iter_mut().enumerate() {
+                *c = lattice_counts(fb.max[k] - fb.min[k], dx);
+            }
+            let total: usize = counts.iter().product();
+            let vel = Vect::<D>::from_fn(|k, _| fb.velocity.as_ref().map_or(0.0, |v| v[k]));
+            // highest point of the box along -g
+            let mut top = f64::NEG_INFINITY;
+            for corner in 0..(1usize << D) {
+                let c = Vect::<D>::from_fn(|k, _| {
+                    if corner & (1 << k) != 0 {
+                        fb.max[k]
+                    } else {
+                        fb.min[k]
+                    }
+                });
+                top = top.max(up.dot(&c));
+            }
+            for lin in 0..total {
+                let mut rem = lin;
+                let mut p = Vect::<D>::zeros();
+                for k in 0..D {
+                    let ik = rem % counts[k];
+                    rem /= counts[k];
+                    p[k] = fb.min[k] + (ik as f64 + 0.5) * dx;
+                }
+                let rho = if scene.fluid.hydrostatic_init {
+                    eos.density(rho0 * gnorm * (top - up.dot(&p)))
+                } else {
+                    rho0
+                };
+                ids.push((ids.len() as u64) << GHOST_BITS);
+                s.x.push(p);
+                s.v.push(vel);
+                s.rho.push(rho);
+            }
+        }
+        let n = s.len();
+        if n as u64 >= (1u64 << (64 - GHOST_BITS)) {
+            return Err(HouleError::Scene(format!("{n} particles: too many")));
+        }
+        let mut lo = [0.0; D];
+        let mut hi = [0.0; D];
+        for k in 0..D {
+            lo[k] = scene.tank.min[k] - support;
+            hi[k] = scene.tank.max[k] + support;
+        }
+        let grid = Grid::<D>::new(lo, hi, support);
+        let walls = Walls::from_scene(&scene, support);
+        let mut solver = Solver {
+            kernel,
+            pp,
+            walls,
+            exchange,
+            halo: Halo::default(),
+            nb: Neighborhood::new(grid),
+            force,
+            w: s.clone(),
+            acc: vec![Vect::<D>::zeros(); n],
+            drho: vec![0.0; n],
+            accum: State::default(),
+            s,
+            ids,
+            time: 0.0,
+            last_dt: 0.0,
+            stats: Stats::default(),
+            verlet_prev_valid: false,
+            failed: None,
+            dt_visc,
+            scene,
+        };
+        if solver.scene.numerics.integrator == IntegratorKind::Rk4 {
+            solver.accum = solver.s.clone();
+        }
+        solver.reorder();
+        Ok(solver)
+    }
+
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+    pub fn kernel(&self) -> &Kernel {
+        &self.kernel
+    }
+    /// Current physical time (s).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// The last time step taken (s).
+    pub fn last_dt(&self) -> f64 {
+        self.last_dt
+    }
+    /// Speed of sound c0 (m/s).
+    pub fn sound_speed(&self) -> f64 {
+        self.pp.c0
+    }
+    /// Particle mass (kg per m^(3-D) in 2D).
+    pub fn particle_mass(&self) -> f64 {
+        self.pp.mass
+    }
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+    /// Number of fluid particles owned here.
+    pub fn particle_count(&self) -> usize {
+        self.s.len()
+    }
+    pub fn positions(&self) -> &[Vect<D>] {
+        &self.s.x
+    }
+    pub fn velocities(&self) -> &[Vect<D>] {
+        &self.s.v
+    }
+    pub fn densities(&self) -> &[f64] {
+        &self.s.rho
+    }
+    /// Global ids (index << GHOST_BITS) in storage order.
+    pub fn ids(&self) -> &[u64] {
+        &self.ids
+    }
+    /// Pressure of each particle (Tait).
+    pub fn pressures(&self) -> Vec<f64> {
+        self.s
+            .rho
+            .iter()
+            .map(|&r| self.pp.eos.pressure(r))
+            .collect()
+    }
+    /// The instability that stopped the simulation, if any.
+    pub fn failure(&self) -> Option<&HouleError> {
+        self.failed.as_ref()
+    }
+
+    /// Sorts the particle arrays by (cell, id) for memory locality.
+    fn reorder(&mut self) {
+        let grid = &self.nb.grid;
+        let mut keys: Vec<(u32, u64, u32)> = self
+            .s
+            .x
+            .par_iter()
+            .zip(self.ids.par_iter())
+            .enumerate()
+            .map(|(i, (x, id))| (grid.cell_of(x) as u32, *id, i as u32))
+            .collect();
+        keys.par_sort_unstable();
+        fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, keys: &[(u32, u64, u32)]) {
+            let out: Vec<T> = keys.par_iter().map(|k| v[k.2 as usize]).collect();
+            *v = out;
+        }
+        permute(&mut self.s.x, &keys);
+        permute(&mut self.s.v, &keys);
+        permute(&mut self.s.rho, &keys);
+        permute(&mut self.ids, &keys);
+        if self.verlet_prev_valid {
+            permute(&mut self.w.x, &keys);
+            permute(&mut self.w.v, &keys);
+            permute(&mut self.w.rho, &keys);
+        }
+    }
+
+    /// One force evaluation at the current state (`work == false`) or the work state.
+    fn eval(&mut self, work: bool) {
+        let st = if work { &self.w } else { &self.s };
+        self.exchange
+            .refresh_halo(&st.x, &st.v, &st.rho, &self.ids, &mut self.halo);
+        self.nb.build(
+            &self.walls,
+            self.pp.mass,
+            &self.pp.eos,
+            &st.x,
+            &st.v,
+            &st.rho,
+            &self.ids,
+            &self.halo,
+        );
+        let pairs = (self.force)(
+            &self.pp,
+            &self.nb,
+            &st.x,
+            &st.v,
+            &st.rho,
+            &mut self.acc,
+            &mut self.drho,
+        );
+        self.stats.evaluations += 1;
+        self.stats.pair_interactions += pairs;
+        self.stats.ghosts = self.nb.ghost_count() as u64;
+    }
+
+    /// Adaptive dt from the current velocities and the accelerations just evaluated.
+    fn choose_dt(&self) -> f64 {
+        let vmax2 = self
+            .s
+            .v
+            .par_iter()
+            .map(|v| v.norm_squared())
+            .reduce(|| 0.0, f64::max);
+        let amax2 = self
+            .acc
+            .par_iter()
+            .map(|a| a.norm_squared())
+            .reduce(|| 0.0, f64::max);
+        let vmax = self.exchange.max(vmax2.sqrt());
+        let amax = self.exchange.max(amax2.sqrt());
+        let h = self.pp.h;
+        let dt_cfl = self.scene.numerics.cfl * h / (self.pp.c0 + vmax);
+        let dt_force = if amax > 0.0 {
+            0.25 * (h / amax).sqrt()
+        } else {
+            f64::INFINITY
+        };
+        dt_cfl.min(dt_force).min(self.dt_visc)
+    }
+
+    /// Checks the work state; the error says when and where.
+    fn check(&self, t_new: f64) -> Result<()> {
+        let rho0 = self.pp.eos.rho0;
+        let lim = self.scene.numerics.density_drift_limit;
+        let w = &self.w;
+        let bad = (0..w.len()).into_par_iter().find_first(|&i| {
+            let finite = w.rho[i].is_finite()
+                && w.x[i].iter().all(|c| c.is_finite())
+                && w.v[i].iter().all(|c| c.is_finite());
+            !finite || (w.rho[i] / rho0 - 1.0).abs() > lim
+        });
+        let local = if bad.is_some() { 1.0 } else { 0.0 };
+        if self.exchange.max(local) == 0.0 {
+            return Ok(());
+        }
+        let msg = match bad {
+            Some(i) => {
+                let what = if w.rho[i].is_finite()
+                    && w.x[i].iter().chain(w.v[i].iter()).all(|c| c.is_finite())
+                {
+                    format!(
+                        "density {:.6} kg/m³ is {:.2} % from rest (limit numerics.density_drift_limit = {} %)",
+                        w.rho[i],
+                        100.0 * (w.rho[i] / rho0 - 1.0),
+                        100.0 * lim
+                    )
+                } else {
+                    format!(
+                        "non-finite state (x = {:?}, u = {:?}, rho = {})",
+                        w.x[i].as_slice(),
+                        w.v[i].as_slice(),
+                        w.rho[i]
+                    )
+                };
+                format!(
+                    "step {} from t = {:.6} s to t = {:.6} s: particle {} at {:?}: {what}; state kept at t = {:.6} s",
+                    self.stats.steps + 1,
+                    self.time,
+                    t_new,
+                    self.ids[i] >> GHOST_BITS,
+                    self.s.x[i].as_slice(),
+                    self.time
+                )
+            }
+            None => format!(
+                "step {} from t = {:.6} s: another rank's particle failed the check; state kept",
+                self.stats.steps + 1,
+                self.time
+            ),
+        };
+        Err(HouleError::Unstable(msg))
+    }
+
+    /// One adaptive step.
+    pub fn step(&mut self) -> Result<f64> {
+        self.step_limited(f64::INFINITY)
+    }
+
+    /// One adaptive step of at most `dt_max`; returns the dt taken.
+    pub fn step_limited(&mut self, dt_max: f64) -> Result<f64> {
+        if let Some(e) = &self.failed {
+            return Err(HouleError::Unstable(format!(
+                "the simulation failed earlier and cannot go on: {e}"
+            )));
+        }
+        if dt_max.is_nan() || dt_max <= 0.0 {
+            return Err(HouleError::InvalidArgument(format!(
+                "dt_max = {dt_max}: must be > 0"
+            )));
+        }
+        let ri = self.scene.numerics.reorder_interval as u64;
+        if ri > 0 && self.stats.steps > 0 && self.stats.steps.is_multiple_of(ri) {
+            self.reorder();
+        }
+        self.eval(false);
+        let dt = self.choose_dt().min(dt_max);
+        match self.scene.numerics.integrator {
+            IntegratorKind::Rk2 => self.rk2(dt),
+            IntegratorKind::Rk4 => self.rk4(dt),
+            IntegratorKind::Symplectic => self.symplectic(dt),
+            IntegratorKind::Verlet => self.verlet(dt),
+        }
+        let t_new = if dt_max.is_finite() && dt == dt_max {
+            self.time + dt_max
+        } else {
+            self.time + dt
+        };
+        if let Err(e) = self.check(t_new) {
+            self.failed = Some(e.clone());
+            return Err(e);
+        }
+        std::mem::swap(&mut self.s, &mut self.w);
+        self.time = t_new;
+        self.last_dt = dt;
+        self.stats.steps += 1;
+        Ok(dt)
+    }
+
+    /// Steps until `t_end`, landing on it exactly.
+    pub fn advance(&mut self, t_end: f64) -> Result<()> {
+        if !t_end.is_finite() {
+            return Err(HouleError::InvalidArgument(format!(
+                "t_end = {t_end}: must be finite"
+            )));
+        }
+        if t_end < self.time {
+            return Err(HouleError::InvalidArgument(format!(
+                "t_end = {t_end} s is before the current time {} s",
+                self.time
+            )));
+        }
+        while self.time < t_end {
+            let remaining = t_end - self.time;
+            if remaining <= 1e-12 * t_end.abs().max(1.0) {
+                self.time = t_end;
+                break;
+            }
+            self.step_limited(remaining)?;
+            if remaining == self.last_dt {
+                self.time = t_end;
+            }
+        }
+        Ok(())
+    }
+
+    /// w = s + c * (v_eval, acc, drho), with v_eval = s.v (first stage).
+    fn stage_from_s(&mut self, c: f64) {
+        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let w = &mut self.w;
+        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
+            .into_par_iter()
+            .enumerate()
+            .for_each(|(i, (x, v, r))| {
+                *x = s.x[i] + s.v[i] * c;
+                *v = s.v[i] + acc[i] * c;
+                *r = s.rho[i] + drho[i] * c;
+            });
+    }
+
+    /// w = s + c * (w.v, acc, drho): derivatives evaluated at w, written in place.
+    fn stage_in_place(&mut self, c: f64) {
+        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let w = &mut self.w;
+        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
+            .into_par_iter()
+            .enumerate()
+            .for_each(|(i, (x, v, r))| {
+                let ve = *v;
+                *x = s.x[i] + ve * c;
+                *v = s.v[i] + acc[i] * c;
+                *r = s.rho[i] + drho[i] * c;
+            });
+    }
+
+    /// The seed's scheme: midpoint Runge–Kutta of order 2.
+    fn rk2(&mut self, dt: f64) {
+        self.stage_from_s(0.5 * dt);
+        self.eval(true);
+        self.stage_in_place(dt);
+        self.verlet_prev_valid = false;
+    }
+
+    /// Classical Runge–Kutta of order 4.
+    fn rk4(&mut self, dt: f64) {
+        if self.accum.len() != self.s.len() {
+            self.accum = self.s.clone();
+        }
+        // k1 at s
+        {
+            let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+            let a = &mut self.accum;
+            (a.x.par_iter_mut(), a.v.par_iter_mut(), a.rho.par_iter_mut())
+                .into_par_iter()
+                .enumerate()
+                .for_each(|(i, (x, v, r))| {
+                    *x = s.v[i];
+                    *v = acc[i];
+                    *r = drho[i];
+                });
+        }
+        self.stage_from_s(0.5 * dt);
+        for (weight, c) in [(2.0, 0.5 * dt), (2.0, dt)] {
+            self.eval(true);
+            {
+                let (w, acc, drho) = (&self.w, &self.acc, &self.drho);
+                let a = &mut self.accum;
+                (a.x.par_iter_mut(), a.v.par_iter_mut(), a.rho.par_iter_mut())
+                    .into_par_iter()
+                    .enumerate()
+                    .for_each(|(i, (x, v, r))| {
+                        *x += w.v[i] * weight;
+                        *v += acc[i] * weight;
+                        *r += drho[i] * weight;
+                    });
+            }
+            self.stage_in_place(c);
+        }
+        self.eval(true);
+        let c = dt / 6.0;
+        let (s, acc, drho, a) = (&self.s, &self.acc, &self.drho, &self.accum);
+        let w = &mut self.w;
+        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
+            .into_par_iter()
+            .enumerate()
+            .for_each(|(i, (x, v, r))| {
+                let ve = *v;
+                *x = s.x[i] + (a.x[i] + ve) * c;
+                *v = s.v[i] + (a.v[i] + acc[i]) * c;
+                *r = s.rho[i] + (a.rho[i] + drho[i]) * c;
+            });
+        self.verlet_prev_valid = false;
+    }
+
+    /// Symplectic predictor–corrector (position Verlet, as in Monaghan 2005 / DualSPHysics).
+    fn symplectic(&mut self, dt: f64) {
+        self.stage_from_s(0.5 * dt);
+        self.eval(true);
+        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let w = &mut self.w;
+        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
+            .into_par_iter()
+            .enumerate()
+            .for_each(|(i, (x, v, r))| {
+                let v1 = s.v[i] + acc[i] * dt;
+                *x = s.x[i] + (v1 + s.v[i]) * (0.5 * dt);
+                *v = v1;
+                let eps = -drho[i] / *r * dt;
+                *r = s.rho[i] * (2.0 - eps) / (2.0 + eps);
+            });
+        self.verlet_prev_valid = false;
+    }
+
+    /// Verlet (Verlet 1967, as used by DualSPHysics) with a corrective Euler step every
+    /// `verlet_correction_interval` steps; one force evaluation per step. `w` holds the
+    /// previous step's state.
+    fn verlet(&mut self, dt: f64) {
+        let every = self.scene.numerics.verlet_correction_interval as u64;
+        let euler = !self.verlet_prev_valid || (self.stats.steps + 1).is_multiple_of(every);
+        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let w = &mut self.w;
+        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
+            .into_par_iter()
+            .enumerate()
+            .for_each(|(i, (x, v, r))| {
+                *x = s.x[i] + s.v[i] * dt + acc[i] * (0.5 * dt * dt);
+                if euler {
+                    *v = s.v[i] + acc[i] * dt;
+                    *r = s.rho[i] + drho[i] * dt;
+                } else {
+                    *v += acc[i] * (2.0 * dt);
+                    *r += drho[i] * (2.0 * dt);
+                }
+            });
+        self.verlet_prev_valid = true;
+    }
+
+    /// Values of the scene's probes at the current time, in scene order.
+    pub fn probe_values(&self) -> Vec<f64> {
+        let mut nb = Neighborhood::new(self.nb.grid.clone());
+        let needs_nb = self.scene.probe.iter().any(|p| p.kind != ProbeKind::Front);
+        if needs_nb {
+            nb.build(
+                &self.walls,
+                self.pp.mass,
+                &self.pp.eos,
+                &self.s.x,
+                &self.s.v,
+                &self.s.rho,
+                &self.ids,
+                &self.halo,
+            );
+        }
+        let up = D - 1;
+        self.scene
+            .probe
+            .iter()
+            .map(|p| match p.kind {
+                ProbeKind::Pressure => {
+                    let pos = p.position.as_ref().expect("validated");
+                    let pt = Vect::<D>::from_fn(|k, _| pos[k]);
+                    probe::pressure(&nb, &self.kernel, &pt)
+                }
+                ProbeKind::Front => self.exchange.max(probe::front(&self.s.x)),
+                ProbeKind::Elevation => {
+                    let mut pt = Vect::<D>::zeros();
+                    if D == 2 {
+                        pt[0] = p.x.expect("validated");
+                    } else {
+                        let pos = p.position.as_ref().expect("validated");
+                        for k in 0..up {
+                            pt[k] = pos[k];
+                        }
+                    }
+                    probe::elevation(
+                        &nb,
+                        &self.kernel,
+                        &self.s.x,
+                        &pt,
+                        self.scene.tank.min[up],
+                        self.scene.numerics.dx,
+                    )
+                }
+            })
+            .collect()
+    }
+
+    /// Index of the probe called `name`.
+    pub fn probe_index(&self, name: &str) -> Option<usize> {
+        self.scene.probe.iter().position(|p| p.name == name)
+    }
+}
