@@ -17,7 +17,7 @@ pub struct Wall {
     pub pos: f64,
 }
 
-/// What the pair loop needs of a neighbour: position, velocity, volume m/rho and p * volume.
+/// What the pair loop needs of a neighbour: position, velocity, volume m/rho, p * volume, rho.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 pub struct Source<const D: usize> {
@@ -25,6 +25,7 @@ pub struct Source<const D: usize> {
     pub v: Vect<D>,
     pub vol: f64,
     pub pv: f64,
+    pub rho: f64,
 }
 
 /// Id bits reserved for the ghost mask (the id of a ghost is source_id | mask).
@@ -64,6 +65,29 @@ impl<const D: usize> Walls<D> {
             ghost_pressure: scene.numerics.ghost_pressure,
             gravity: Vect::<D>::from_fn(|k, _| scene.fluid.gravity[k]),
         }
+    }
+
+    /// Keeps a particle inside the slip walls: one that ended a step beyond a wall is
+    /// reflected back across it with its normal velocity reversed (an elastic bounce). With
+    /// the ghosts' repulsion this is rare (a fast jet hitting a wall at low pressure), but
+    /// a particle left beyond a wall would put its own ghost inside the fluid.
+    #[inline]
+    pub fn reflect(&self, x: &mut Vect<D>, v: &mut Vect<D>) -> bool {
+        let mut hit = false;
+        for wall in &self.walls {
+            let a = wall.axis;
+            let beyond = if wall.max_side {
+                x[a] > wall.pos
+            } else {
+                x[a] < wall.pos
+            };
+            if beyond {
+                x[a] = 2.0 * wall.pos - x[a];
+                v[a] = -v[a];
+                hit = true;
+            }
+        }
+        hit
     }
 
     /// Appends the ghosts of particle (x, v, rho, id) to `out` / `out_id`.
@@ -119,6 +143,7 @@ impl<const D: usize> Walls<D> {
                 v: gv,
                 vol,
                 pv: pg * vol,
+                rho,
             });
             out_id.push(id | mask);
         }

@@ -5,6 +5,7 @@
 //! cell-list neighbour search. See docs/ARCHITECTURE.md.
 
 pub mod boundary;
+pub mod capi;
 pub mod eos;
 pub mod error;
 pub mod kernel;

@@ -282,7 +282,7 @@ fn default_reorder_interval() -> u32 {
     20
 }
 fn default_density_limit() -> f64 {
-    0.1
+    0.5
 }
 fn default_probe_interval() -> f64 {
     0.001

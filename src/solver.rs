@@ -35,6 +35,8 @@ pub struct Stats {
     pub pair_interactions: u64,
     /// Ghost particles at the last evaluation.
     pub ghosts: u64,
+    /// Particles reflected back inside a slip wall at the end of a step (see `Walls::reflect`).
+    pub wall_reflections: u64,
 }
 
 /// A 2D or 3D solver built from a scene.
@@ -430,6 +432,14 @@ impl<const D: usize> Solver<D> {
         } else {
             self.time + dt
         };
+        if !self.walls.walls.is_empty() {
+            let walls = &self.walls;
+            let n = (self.w.x.par_iter_mut(), self.w.v.par_iter_mut())
+                .into_par_iter()
+                .map(|(x, v)| walls.reflect(x, v) as u64)
+                .sum::<u64>();
+            self.stats.wall_reflections += n;
+        }
         if let Err(e) = self.check(t_new) {
             self.failed = Some(e.clone());
             return Err(e);

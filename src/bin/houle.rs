@@ -169,10 +169,11 @@ fn run(args: Args) -> Result<(), String> {
     let el = started.elapsed().as_secs_f64();
     if !args.quiet {
         eprintln!(
-            "houle: {} particles, t = {:.4} s, {} steps, {:.1} s wall, {:.2e} pair interactions/s; wrote {}",
+            "houle: {} particles, t = {:.4} s, {} steps, {} wall reflections, {:.1} s wall, {:.2e} pair interactions/s; wrote {}",
             sim.particle_count(),
             sim.time(),
             st.steps,
+            st.wall_reflections,
             el,
             st.pair_interactions as f64 / el.max(1e-9),
             csv_path.display()

@@ -134,3 +134,158 @@ impl GradTable {
         a + b * frac
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const KINDS: [KernelKind; 3] = [
+        KernelKind::Gaussian,
+        KernelKind::Wendland,
+        KernelKind::Cubic,
+    ];
+
+    /// Lattice points (spacing dx) within the support of a point at `offset` (in units of dx).
+    fn lattice(dim: usize, k: &Kernel, dx: f64, offset: f64) -> Vec<[f64; 3]> {
+        let n = (k.support() / dx).ceil() as i64 + 1;
+        let mut pts = Vec::new();
+        let zr = if dim == 3 { -n..=n } else { 0..=0 };
+        let zoff = if dim == 3 { offset } else { 0.0 };
+        for i in -n..=n {
+            for j in -n..=n {
+                for l in zr.clone() {
+                    pts.push([
+                        (i as f64 - offset) * dx,
+                        (j as f64 - offset) * dx,
+                        (l as f64 - zoff) * dx,
+                    ]);
+                }
+            }
+        }
+        pts
+    }
+
+    #[test]
+    fn kernels_normalise_to_one_on_a_lattice() {
+        // tolerance: the lattice sum differs from the integral by an aliasing error that
+        // falls with h/dx. Measured (worst of the offsets): Gaussian 1.9e-5 (2D) and
+        // 7.6e-5 (3D) at h = 1.33 dx; Wendland 9.0e-3 / 7.6e-3 at 1.33 dx and 1.2e-3 /
+        // 5.5e-4 at 2 dx; cubic 5.1e-4 / 3.3e-3 at 1.33 dx, 9e-5 at 2 dx. The bounds
+        // below sit about 2x above these (see docs/VALIDATION.md).
+        let dx = 0.01;
+        for dim in [2, 3] {
+            for (kind, hdx) in KINDS.iter().flat_map(|k| [(*k, 1.33), (*k, 2.0)]) {
+                let k = Kernel::new(kind, hdx * dx, dim);
+                for offset in [0.0, 0.5, 0.3] {
+                    let vol = dx.powi(dim as i32);
+                    let sum: f64 = lattice(dim, &k, dx, offset)
+                        .iter()
+                        .map(|p| k.w((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt()) * vol)
+                        .sum();
+                    let tol = match (kind, hdx < 1.5) {
+                        (KernelKind::Gaussian, _) => 2e-4,
+                        (_, true) => 1.5e-2,
+                        (_, false) => 2.5e-3,
+                    };
+                    assert!(
+                        (sum - 1.0).abs() < tol,
+                        "{kind:?} h/dx {hdx} {dim}D offset {offset}: sum = {sum}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn gradient_sums_vanish_on_a_lattice() {
+        let dx = 0.01;
+        for dim in [2, 3] {
+            for kind in KINDS {
+                let k = Kernel::new(kind, 1.33 * dx, dim);
+                let vol = dx.powi(dim as i32);
+                let mut g = [0.0f64; 3];
+                let mut scale = 0.0f64;
+                for p in lattice(dim, &k, dx, 0.0) {
+                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    let f = k.grad_factor(r);
+                    for c in 0..3 {
+                        g[c] += f * p[c] * vol;
+                        scale = scale.max((f * p[c] * vol).abs());
+                    }
+                }
+                for c in 0..3 {
+                    assert!(
+                        g[c].abs() < 1e-12 * scale,
+                        "{kind:?} {dim}D: grad sum {g:?}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn gradient_reproduces_identity() {
+        // Σ_j (x_j - x_i) ⊗ ∇_i W_ij V_j = I on a full lattice (gradient of x is 1);
+        // same aliasing argument as for the normalisation. Measured: Gaussian <= 9.8e-4,
+        // Wendland 2.1e-2 / cubic 2.4e-2 at h = 1.33 dx, <= 2.1e-3 at h = 2 dx
+        let dx = 0.01;
+        for dim in [2, 3] {
+            for (kind, hdx) in KINDS.iter().flat_map(|k| [(*k, 1.33), (*k, 2.0)]) {
+                let k = Kernel::new(kind, hdx * dx, dim);
+                let vol = dx.powi(dim as i32);
+                let mut m = 0.0;
+                for p in lattice(dim, &k, dx, 0.5) {
+                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    // x_i = 0, x_j = p: ∇_i W = F (x_i - x_j) = -F p; (x_j - x_i)_0 ∇W_0
+                    m += p[0] * (-k.grad_factor(r) * p[0]) * vol;
+                }
+                let tol = match (kind, hdx < 1.5) {
+                    (KernelKind::Gaussian, _) => 2e-3,
+                    (_, true) => 4e-2,
+                    (_, false) => 4e-3,
+                };
+                assert!((m - 1.0).abs() < tol, "{kind:?} h/dx {hdx} {dim}D: {m}");
+            }
+        }
+    }
+
+    #[test]
+    fn table_matches_analytic_gradient() {
+        for dim in [2, 3] {
+            for kind in KINDS {
+                let k = Kernel::new(kind, 0.02, dim);
+                let t = GradTable::new(&k);
+                let s = k.support();
+                let fmax = k.grad_factor(0.0).abs();
+                for i in 0..2000 {
+                    let r = s * (i as f64 + 0.37) / 2000.0;
+                    let exact = k.grad_factor(r);
+                    let got = t.eval(r * r);
+                    // linear interpolation in r² is accurate to 1e-5 of max |F| for
+                    // r >= support/8; below, F of the polynomial kernels has a square-root
+                    // cusp in r² and the error grows to ~1.5e-3 k^-1.5 in interval k (1.5 %
+                    // in the first, r < support/64); only near-coincident particles get there
+                    let tol = if r < s / 8.0 { 2e-2 } else { 1e-5 };
+                    assert!(
+                        (got - exact).abs() < tol * fmax,
+                        "{kind:?} r = {r}: {got} vs {exact}"
+                    );
+                }
+                assert_eq!(t.eval(s * s), 0.0);
+                assert_eq!(t.eval(4.0 * s * s), 0.0);
+                assert_eq!(t.eval(f64::NAN), 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn kernels_vanish_at_support() {
+        for dim in [2, 3] {
+            for kind in KINDS {
+                let k = Kernel::new(kind, 0.02, dim);
+                assert!(k.w(k.support()).abs() < 1e-14 * k.w(0.0));
+                assert_eq!(k.w(1.01 * k.support()), 0.0);
+            }
+        }
+    }
+}

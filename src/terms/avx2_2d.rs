@@ -43,13 +43,13 @@ pub unsafe fn chunk<const VISC: bool, const DIFF: bool>(
     let pvy = nb.comp(3).as_ptr();
     let pvol = nb.comp(4).as_ptr();
     let ppv = nb.comp(5).as_ptr();
+    let prho = nb.comp(6).as_ptr();
     let vscale = _mm256_set1_pd(tscale);
     let vmaxt = _mm256_set1_pd(TABLE_INTERVALS as f64);
     let vs2 = _mm256_set1_pd(pp.s2);
     let vzero = _mm256_setzero_pd();
     let vh = _mm256_set1_pd(h);
     let veta2 = _mm256_set1_pd(0.01 * h * h);
-    let vmass = _mm256_set1_pd(mass);
     let lane_idx = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
     let mut pairs = 0u64;
     for (k, (a_out, d_out)) in ac.iter_mut().zip(dr.iter_mut()).enumerate() {
@@ -116,8 +116,12 @@ pub unsafe fn chunk<const VISC: bool, const DIFF: bool>(
                     let dvy = _mm256_sub_pd(vyi, _mm256_loadu_pd(pvy.add(j)));
                     let dvdx = _mm256_fmadd_pd(dvy, dy, _mm256_mul_pd(dvx, dx));
                     sd = _mm256_fmadd_pd(_mm256_mul_pd(dvdx, f), vol, sd);
+                    let rhoj = if VISC || DIFF {
+                        _mm256_loadu_pd(prho.add(j))
+                    } else {
+                        vzero
+                    };
                     if VISC {
-                        let rhoj = _mm256_div_pd(vmass, vol);
                         let den =
                             _mm256_mul_pd(_mm256_add_pd(r2, veta2), _mm256_add_pd(vrhoi, rhoj));
                         let mu = _mm256_div_pd(_mm256_mul_pd(vh, _mm256_min_pd(dvdx, vzero)), den);
@@ -126,7 +130,6 @@ pub unsafe fn chunk<const VISC: bool, const DIFF: bool>(
                         svy = _mm256_fmadd_pd(cv, dy, svy);
                     }
                     if DIFF {
-                        let rhoj = _mm256_div_pd(vmass, vol);
                         let t = _mm256_mul_pd(_mm256_sub_pd(rhoj, vrhoi), _mm256_mul_pd(f, vol));
                         sdiff = _mm256_add_pd(sdiff, t);
                     }

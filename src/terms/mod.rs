@@ -36,7 +36,7 @@ pub struct PairParams<const D: usize> {
 
 /// Everything a particle can see: owned fluid, halo and ghosts, binned and packed in
 /// canonical (cell, id) order, as a struct of arrays: component c of slot s is
-/// `data[c * stride + s]`, with components x_0..x_D, v_0..v_D, vol (= m/ρ), pv (= p vol).
+/// `data[c * stride + s]`, with components x_0..x_D, v_0..v_D, vol (= m/ρ), pv (= p vol), ρ.
 #[derive(Debug, Clone)]
 pub struct Neighborhood<const D: usize> {
     pub grid: Grid<D>,
@@ -75,7 +75,7 @@ impl<const D: usize> Neighborhood<D> {
         self.len == 0
     }
 
-    /// Component c (0..D position, D..2D velocity, 2D volume, 2D+1 p*volume), all slots
+    /// Component c (0..D position, D..2D velocity, 2D volume, 2D+1 p*volume, 2D+2 density), all slots
     /// plus LANES padding slots.
     #[inline(always)]
     pub fn comp(&self, c: usize) -> &[f64] {
@@ -89,6 +89,7 @@ impl<const D: usize> Neighborhood<D> {
             v: Vect::<D>::from_fn(|k, _| self.data[(D + k) * self.stride + s]),
             vol: self.data[2 * D * self.stride + s],
             pv: self.data[(2 * D + 1) * self.stride + s],
+            rho: self.data[(2 * D + 2) * self.stride + s],
         }
     }
 
@@ -166,7 +167,7 @@ impl<const D: usize> Neighborhood<D> {
         let stride = n + LANES;
         self.len = n;
         self.stride = stride;
-        self.data.resize(stride * (2 * D + 2), 0.0);
+        self.data.resize(stride * (2 * D + 3), 0.0);
         let order = self.grid.order();
         self.data
             .par_chunks_mut(stride)
@@ -179,7 +180,8 @@ impl<const D: usize> Neighborhood<D> {
                             c if c < D => x[k][c],
                             c if c < 2 * D => v[k][c - D],
                             c if c == 2 * D => mass / rho[k],
-                            _ => eos.pressure(rho[k]) * mass / rho[k],
+                            c if c == 2 * D + 1 => eos.pressure(rho[k]) * mass / rho[k],
+                            _ => rho[k],
                         }
                     } else if k < nf + nh {
                         let r = halo.rho[k - nf];
@@ -187,7 +189,8 @@ impl<const D: usize> Neighborhood<D> {
                             c if c < D => halo.x[k - nf][c],
                             c if c < 2 * D => halo.v[k - nf][c - D],
                             c if c == 2 * D => mass / r,
-                            _ => eos.pressure(r) * mass / r,
+                            c if c == 2 * D + 1 => eos.pressure(r) * mass / r,
+                            _ => r,
                         }
                     } else {
                         let g = &ghosts[k - nf - nh];
@@ -195,7 +198,8 @@ impl<const D: usize> Neighborhood<D> {
                             c if c < D => g.x[c],
                             c if c < 2 * D => g.v[c - D],
                             c if c == 2 * D => g.vol,
-                            _ => g.pv,
+                            c if c == 2 * D + 1 => g.pv,
+                            _ => g.rho,
                         }
                     };
                 }
@@ -332,6 +336,7 @@ fn chunk<const D: usize, const VISC: bool, const DIFF: bool>(
     let pvel: [&[f64]; D] = std::array::from_fn(|k| nb.comp(D + k));
     let pvol = nb.comp(2 * D);
     let ppv = nb.comp(2 * D + 1);
+    let prho = nb.comp(2 * D + 2);
     let mut pairs = 0u64;
     for (k, (a, d)) in ac.iter_mut().zip(dr.iter_mut()).enumerate() {
         let i = first + k;
@@ -382,7 +387,7 @@ fn chunk<const D: usize, const VISC: bool, const DIFF: bool>(
                 }
                 if VISC {
                     for l in 0..LANES {
-                        let rhoj = mass / vol[l];
+                        let rhoj = prho[j + l];
                         let mu = h * dvdx[l].min(0.0) / ((r2[l] + eta2) * (rhoi + rhoj));
                         let cv = f[l] * mu;
                         for kk in 0..D {
