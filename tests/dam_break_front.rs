@@ -1,7 +1,7 @@
 //! Surge front of a collapsing column a wide and 2a high (n² = 2) against Martin & Moyce
 //! (1952), Table 2 (tests/data/martin_moyce_1952_n2_2_front.txt): Z = x_front / a versus
-//! T = t sqrt(2 g / a), for 1 <= T <= 3, tolerance 10 % (the issue's). a = 0.05715 m as in
-//! the experiment, dx = a / 40 (40 x 80 particles), the settings of scenes/dam_break.toml.
+//! T = t sqrt(2 g / a), for 1 <= T <= 3, tolerance 10 % (the issue's), on
+//! scenes/martin_moyce.toml: a = 0.05715 m as in the experiment, dx = a / 40.
 //!
 //! KNOWN TO FAIL (hence ignored in the default test run, see docs/VALIDATION.md): the
 //! simulated front leads the measured one by 11-21 % — the experiment's front starts late
@@ -9,37 +9,6 @@
 //!   cargo test --release --test dam_break_front -- --ignored --nocapture
 
 use houle::Simulation;
-
-fn scene(a: f64) -> String {
-    format!(
-        r#"
-dim = 2
-end_time = 1.0
-[fluid]
-gravity = [0.0, -9.81]
-reference_depth = {depth}
-[numerics]
-dx = {dx}
-viscosity = {{ artificial = 0.02 }}
-density_diffusion = {{ delta = 0.1 }}
-ghost_pressure = "hydrostatic"
-[tank]
-min = [0.0, 0.0]
-max = [{len}, {height}]
-walls = ["left", "right", "bottom"]
-[[fluid_box]]
-min = [0.0, 0.0]
-max = [{a}, {depth}]
-[[probe]]
-name = "front"
-kind = "front"
-"#,
-        depth = 2.0 * a,
-        dx = a / 40.0,
-        len = 6.0 * a,
-        height = 3.0 * a,
-    )
-}
 
 #[test]
 #[ignore = "known to fail: the front leads Martin & Moyce by 11-21 % (docs/VALIDATION.md)"]
@@ -59,12 +28,13 @@ fn surge_front_matches_martin_moyce() {
             (v[0], v[1])
         })
         .collect();
-    let mut sim = Simulation::from_toml_str(&scene(a)).unwrap();
+    let mut sim = Simulation::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/martin_moyce.toml")).unwrap();
+    let ifront = sim.probe_index("front").unwrap();
     let tscale = (2.0 * g / a).sqrt();
     let mut worst: f64 = 0.0;
     for (t, z) in exp.iter().copied().filter(|(t, _)| (1.0..=3.0).contains(t)) {
         sim.advance(t / tscale).unwrap();
-        let zs = sim.probe_values()[0] / a;
+        let zs = sim.probe_values()[ifront] / a;
         let err = (zs - z) / z;
         println!(
             "T = {t:.2}: Z = {zs:.3} (simulation), {z:.2} (experiment), {:+.1} %",

@@ -113,8 +113,8 @@ impl<const D: usize> Neighborhood<D> {
         let parts: Vec<(Vec<Source<D>>, Vec<u64>)> = (0..x.len().div_ceil(GCHUNK))
             .into_par_iter()
             .map(|c| {
-                let mut g = Vec::new();
-                let mut gid = Vec::new();
+                let mut g = Vec::with_capacity(GCHUNK);
+                let mut gid = Vec::with_capacity(GCHUNK);
                 for i in c * GCHUNK..((c + 1) * GCHUNK).min(x.len()) {
                     walls.ghosts_of(&x[i], &v[i], rho[i], id[i], mass, eos, &mut g, &mut gid);
                 }
