@@ -90,20 +90,9 @@ impl<const D: usize> Walls<D> {
         hit
     }
 
-    /// Appends the ghosts of particle (x, v, rho, id) to `out` / `out_id`.
+    /// The walls closer than one support to x (indices into `walls`) and their number.
     #[inline]
-    #[allow(clippy::too_many_arguments)]
-    pub fn ghosts_of(
-        &self,
-        x: &Vect<D>,
-        v: &Vect<D>,
-        rho: f64,
-        id: u64,
-        mass: f64,
-        eos: &Tait,
-        out: &mut Vec<Source<D>>,
-        out_id: &mut Vec<u64>,
-    ) {
+    fn near(&self, x: &Vect<D>) -> ([usize; 6], usize) {
         let mut near = [0usize; 6];
         let mut n = 0;
         for (w, wall) in self.walls.iter().enumerate() {
@@ -117,6 +106,29 @@ impl<const D: usize> Walls<D> {
                 n += 1;
             }
         }
+        (near, n)
+    }
+
+    /// Number of ghosts of a particle at x: 2^n - 1 for n walls within one support.
+    #[inline]
+    pub fn ghost_count(&self, x: &Vect<D>) -> usize {
+        (1usize << self.near(x).1) - 1
+    }
+
+    /// Emits the ghosts of particle (x, v, rho, id) as (source, ghost id), in a fixed order.
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub fn ghosts_of(
+        &self,
+        x: &Vect<D>,
+        v: &Vect<D>,
+        rho: f64,
+        id: u64,
+        mass: f64,
+        eos: &Tait,
+        mut emit: impl FnMut(Source<D>, u64),
+    ) {
+        let (near, n) = self.near(x);
         if n == 0 {
             return;
         }
@@ -138,14 +150,16 @@ impl<const D: usize> Walls<D> {
                 GhostPressure::Mirror => p,
                 GhostPressure::Hydrostatic => p + rho * self.gravity.dot(&(gx - x)),
             };
-            out.push(Source {
-                x: gx,
-                v: gv,
-                vol,
-                pv: pg * vol,
-                rho,
-            });
-            out_id.push(id | mask);
+            emit(
+                Source {
+                    x: gx,
+                    v: gv,
+                    vol,
+                    pv: pg * vol,
+                    rho,
+                },
+                id | mask,
+            );
         }
     }
 }

@@ -89,6 +89,7 @@ impl<const D: usize> Grid<D> {
         let nc = self.cell_count();
         let mut keys = std::mem::take(&mut self.keys);
         keys.clear();
+        crate::terms::reserve_with_headroom(&mut keys, n);
         keys.extend((0..n).map(|i| self.cell_of(&pos(i)) as u32));
         self.keys = keys;
         self.start.iter_mut().for_each(|s| *s = 0);
@@ -99,6 +100,7 @@ impl<const D: usize> Grid<D> {
             self.start[c + 1] += self.start[c];
         }
         self.order.clear();
+        crate::terms::reserve_with_headroom(&mut self.order, n);
         self.order.resize(n, 0);
         // place, using `start` as running cursors, then restore
         for (i, &k) in self.keys.iter().enumerate() {

@@ -10,6 +10,7 @@ use crate::probe;
 use crate::scene::{DensityDiffusion, IntegratorKind, ProbeKind, Scene, Viscosity};
 use crate::terms::{self, ForceFn, Neighborhood, PairParams, monaghan1992_viscosity};
 use rayon::prelude::*;
+use std::cell::RefCell;
 
 /// Struct-of-arrays particle state.
 #[derive(Debug, Clone, Default)]
@@ -47,7 +48,9 @@ pub struct Solver<const D: usize> {
     walls: Walls<D>,
     exchange: Box<dyn Exchange<D>>,
     halo: Halo<D>,
-    nb: Neighborhood<D>,
+    /// Neighbour data of the last evaluation; probes rebuild it for the current state
+    /// (interior mutability, so that reading probes takes `&self` and no second copy).
+    nb: RefCell<Neighborhood<D>>,
     force: ForceFn<D>,
     s: State<D>,
     w: State<D>,
@@ -128,8 +131,21 @@ impl<const D: usize> Solver<D> {
         // particles on a lattice in each box, hydrostatic pressure from the box top
         let gnorm = gravity.norm();
         let up = -gravity / gnorm;
-        let mut s = State::<D>::default();
-        let mut ids = Vec::new();
+        let total: usize = scene
+            .fluid_box
+            .iter()
+            .map(|fb| {
+                (0..D)
+                    .map(|k| lattice_counts(fb.max[k] - fb.min[k], dx))
+                    .product::<usize>()
+            })
+            .sum();
+        let mut s = State::<D> {
+            x: Vec::with_capacity(total),
+            v: Vec::with_capacity(total),
+            rho: Vec::with_capacity(total),
+        };
+        let mut ids = Vec::with_capacity(total);
         for fb in &scene.fluid_box {
             let mut counts = [0usize; D];
             for (k, c) in counts.iter_mut().enumerate() {
@@ -186,7 +202,7 @@ impl<const D: usize> Solver<D> {
             walls,
             exchange,
             halo: Halo::default(),
-            nb: Neighborhood::new(grid),
+            nb: RefCell::new(Neighborhood::new(grid, viscous || delta > 0.0)),
             force,
             w: s.clone(),
             acc: vec![Vect::<D>::zeros(); n],
@@ -264,31 +280,41 @@ impl<const D: usize> Solver<D> {
         self.failed.as_ref()
     }
 
-    /// Sorts the particle arrays by (cell, id) for memory locality.
+    /// Sorts the particle arrays by (cell, id) for memory locality. The force buffers serve
+    /// as scratch (they are recomputed by the next evaluation), so the transient memory is
+    /// 16 bytes per particle.
     fn reorder(&mut self) {
-        let grid = &self.nb.grid;
-        let mut keys: Vec<(u32, u64, u32)> = self
-            .s
-            .x
-            .par_iter()
-            .zip(self.ids.par_iter())
-            .enumerate()
-            .map(|(i, (x, id))| (grid.cell_of(x) as u32, *id, i as u32))
-            .collect();
-        keys.par_sort_unstable();
-        fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, keys: &[(u32, u64, u32)]) {
-            let out: Vec<T> = keys.par_iter().map(|k| v[k.2 as usize]).collect();
-            *v = out;
+        let perm: Vec<u32> = {
+            let nb = self.nb.borrow();
+            let grid = &nb.grid;
+            let cells: Vec<u32> = self
+                .s
+                .x
+                .par_iter()
+                .map(|x| grid.cell_of(x) as u32)
+                .collect();
+            let ids = &self.ids;
+            let mut perm: Vec<u32> = (0..self.s.len() as u32).collect();
+            perm.par_sort_unstable_by_key(|&i| (cells[i as usize], ids[i as usize]));
+            perm
+        };
+        fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, scratch: &mut Vec<T>, perm: &[u32]) {
+            scratch
+                .par_iter_mut()
+                .zip(perm.par_iter())
+                .for_each(|(o, &p)| *o = v[p as usize]);
+            std::mem::swap(v, scratch);
         }
-        permute(&mut self.s.x, &keys);
-        permute(&mut self.s.v, &keys);
-        permute(&mut self.s.rho, &keys);
-        permute(&mut self.ids, &keys);
+        permute(&mut self.s.x, &mut self.acc, &perm);
+        permute(&mut self.s.v, &mut self.acc, &perm);
+        permute(&mut self.s.rho, &mut self.drho, &perm);
         if self.verlet_prev_valid {
-            permute(&mut self.w.x, &keys);
-            permute(&mut self.w.v, &keys);
-            permute(&mut self.w.rho, &keys);
+            permute(&mut self.w.x, &mut self.acc, &perm);
+            permute(&mut self.w.v, &mut self.acc, &perm);
+            permute(&mut self.w.rho, &mut self.drho, &perm);
         }
+        let mut ids = vec![0u64; self.ids.len()];
+        permute(&mut self.ids, &mut ids, &perm);
     }
 
     /// One force evaluation at the current state (`work == false`) or the work state.
@@ -296,7 +322,8 @@ impl<const D: usize> Solver<D> {
         let st = if work { &self.w } else { &self.s };
         self.exchange
             .refresh_halo(&st.x, &st.v, &st.rho, &self.ids, &mut self.halo);
-        self.nb.build(
+        let mut nb = self.nb.borrow_mut();
+        nb.build(
             &self.walls,
             self.pp.mass,
             &self.pp.eos,
@@ -308,7 +335,7 @@ impl<const D: usize> Solver<D> {
         );
         let pairs = (self.force)(
             &self.pp,
-            &self.nb,
+            &nb,
             &st.x,
             &st.v,
             &st.rho,
@@ -317,7 +344,7 @@ impl<const D: usize> Solver<D> {
         );
         self.stats.evaluations += 1;
         self.stats.pair_interactions += pairs;
-        self.stats.ghosts = self.nb.ghost_count() as u64;
+        self.stats.ghosts = nb.ghost_count() as u64;
     }
 
     /// Adaptive dt from the current velocities and the accelerations just evaluated.
@@ -405,9 +432,16 @@ impl<const D: usize> Solver<D> {
 
     /// One adaptive step of at most `dt_max`; returns the dt taken.
     pub fn step_limited(&mut self, dt_max: f64) -> Result<f64> {
-        if let Some(e) = &self.failed {
+        if let Some(
+            HouleError::Unstable(m)
+            | HouleError::InvalidArgument(m)
+            | HouleError::Scene(m)
+            | HouleError::Io(m)
+            | HouleError::Parallel(m),
+        ) = &self.failed
+        {
             return Err(HouleError::Unstable(format!(
-                "the simulation failed earlier and cannot go on: {e}"
+                "the simulation failed earlier and cannot go on ({m})"
             )));
         }
         if dt_max.is_nan() || dt_max <= 0.0 {
@@ -611,7 +645,7 @@ impl<const D: usize> Solver<D> {
 
     /// Values of the scene's probes at the current time, in scene order.
     pub fn probe_values(&self) -> Vec<f64> {
-        let mut nb = Neighborhood::new(self.nb.grid.clone());
+        let mut nb = self.nb.borrow_mut();
         let needs_nb = self.scene.probe.iter().any(|p| p.kind != ProbeKind::Front);
         if needs_nb {
             nb.build(

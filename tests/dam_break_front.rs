@@ -28,7 +28,11 @@ fn surge_front_matches_martin_moyce() {
             (v[0], v[1])
         })
         .collect();
-    let mut sim = Simulation::from_file(concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/martin_moyce.toml")).unwrap();
+    let mut sim = Simulation::from_file(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/martin_moyce.toml"
+    ))
+    .unwrap();
     let ifront = sim.probe_index("front").unwrap();
     let tscale = (2.0 * g / a).sqrt();
     let mut worst: f64 = 0.0;

@@ -35,11 +35,10 @@ fn regex_replace(text: &str, key: &str, line: &str) -> String {
         .join("\n")
 }
 
-fn run(
-    threads: usize,
-    text: &str,
-    t_end: f64,
-) -> (Vec<u64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
+/// ids, positions, velocities, densities, probe values
+type Snapshot = (Vec<u64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>);
+
+fn run(threads: usize, text: &str, t_end: f64) -> Snapshot {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

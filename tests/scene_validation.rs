@@ -49,7 +49,11 @@ fn good_scene_parses_with_defaults() {
 
 #[test]
 fn shipped_scenes_are_valid() {
-    for f in ["scenes/dam_break.toml", "scenes/hydrostatic.toml", "scenes/martin_moyce.toml"] {
+    for f in [
+        "scenes/dam_break.toml",
+        "scenes/hydrostatic.toml",
+        "scenes/martin_moyce.toml",
+    ] {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(f);
         Scene::from_file(&path).unwrap_or_else(|e| panic!("{f}: {e}"));
     }

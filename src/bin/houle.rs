@@ -147,12 +147,12 @@ fn run(args: Args) -> Result<(), String> {
             break;
         }
         write_row(&sim, &mut csv)?;
-        if let Some(dv) = vtk {
-            if t + 1e-12 >= next_vtk as f64 * dv {
-                let path = args.out.join(format!("particles_{next_vtk:06}.vtk"));
-                houle::vtk::write_particles(&sim, &path).map_err(|e| e.to_string())?;
-                next_vtk += 1;
-            }
+        if let Some(dv) = vtk
+            && t + 1e-12 >= next_vtk as f64 * dv
+        {
+            let path = args.out.join(format!("particles_{next_vtk:06}.vtk"));
+            houle::vtk::write_particles(&sim, &path).map_err(|e| e.to_string())?;
+            next_vtk += 1;
         }
         let el = started.elapsed().as_secs_f64().max(1e-9);
         bar.set_position((sim.time() * 1000.0) as u64);

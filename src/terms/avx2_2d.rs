@@ -43,7 +43,11 @@ pub unsafe fn chunk<const VISC: bool, const DIFF: bool>(
     let pvy = nb.comp(3).as_ptr();
     let pvol = nb.comp(4).as_ptr();
     let ppv = nb.comp(5).as_ptr();
-    let prho = nb.comp(6).as_ptr();
+    let prho = if VISC || DIFF {
+        nb.comp(6).as_ptr()
+    } else {
+        std::ptr::null()
+    };
     let vscale = _mm256_set1_pd(tscale);
     let vmaxt = _mm256_set1_pd(TABLE_INTERVALS as f64);
     let vs2 = _mm256_set1_pd(pp.s2);

@@ -45,13 +45,16 @@ pub struct Neighborhood<const D: usize> {
     len: usize,
     ghosts: Vec<Source<D>>,
     ghost_id: Vec<u64>,
+    /// whether the density component is packed (only the viscous and diffusive terms read it)
+    with_rho: bool,
 }
 
 /// Lanes of the pair loop; the packed arrays carry this many padding slots.
 pub const LANES: usize = 4;
 
 impl<const D: usize> Neighborhood<D> {
-    pub fn new(grid: Grid<D>) -> Self {
+    /// `with_rho`: pack the density too (for the viscous and diffusive terms).
+    pub fn new(grid: Grid<D>, with_rho: bool) -> Self {
         Neighborhood {
             grid,
             data: Vec::new(),
@@ -59,6 +62,7 @@ impl<const D: usize> Neighborhood<D> {
             len: 0,
             ghosts: Vec::new(),
             ghost_id: Vec::new(),
+            with_rho,
         }
     }
 
@@ -89,7 +93,12 @@ impl<const D: usize> Neighborhood<D> {
             v: Vect::<D>::from_fn(|k, _| self.data[(D + k) * self.stride + s]),
             vol: self.data[2 * D * self.stride + s],
             pv: self.data[(2 * D + 1) * self.stride + s],
-            rho: self.data[(2 * D + 2) * self.stride + s],
+            // NaN when the density is not packed (no term of this scene reads it)
+            rho: if self.with_rho {
+                self.data[(2 * D + 2) * self.stride + s]
+            } else {
+                f64::NAN
+            },
         }
     }
 
@@ -108,24 +117,50 @@ impl<const D: usize> Neighborhood<D> {
     ) {
         self.ghosts.clear();
         self.ghost_id.clear();
-        // ghosts of the owned particles, built in parallel chunks and joined in order
+        // ghosts of the owned particles: counted, then written in parallel chunks into
+        // their exact places (particle order), with no intermediate buffers
         const GCHUNK: usize = 2048;
-        let parts: Vec<(Vec<Source<D>>, Vec<u64>)> = (0..x.len().div_ceil(GCHUNK))
+        let nchunks = x.len().div_ceil(GCHUNK);
+        let range = |c: usize| c * GCHUNK..((c + 1) * GCHUNK).min(x.len());
+        let counts: Vec<usize> = (0..nchunks)
             .into_par_iter()
-            .map(|c| {
-                let mut g = Vec::with_capacity(GCHUNK);
-                let mut gid = Vec::with_capacity(GCHUNK);
-                for i in c * GCHUNK..((c + 1) * GCHUNK).min(x.len()) {
-                    walls.ghosts_of(&x[i], &v[i], rho[i], id[i], mass, eos, &mut g, &mut gid);
-                }
-                (g, gid)
-            })
+            .map(|c| range(c).map(|i| walls.ghost_count(&x[i])).sum())
             .collect();
-        for (g, gid) in parts {
-            self.ghosts.extend_from_slice(&g);
-            self.ghost_id.extend_from_slice(&gid);
+        let total: usize = counts.iter().sum();
+        let zero = Source {
+            x: Vect::zeros(),
+            v: Vect::zeros(),
+            vol: 0.0,
+            pv: 0.0,
+            rho: 0.0,
+        };
+        reserve_with_headroom(&mut self.ghosts, total);
+        reserve_with_headroom(&mut self.ghost_id, total);
+        self.ghosts.resize(total, zero);
+        self.ghost_id.resize(total, 0);
+        {
+            let mut gs: Vec<(&mut [Source<D>], &mut [u64])> = Vec::with_capacity(nchunks);
+            let (mut rest_g, mut rest_id) = (&mut self.ghosts[..], &mut self.ghost_id[..]);
+            for &k in &counts {
+                let (a, b) = std::mem::take(&mut rest_g).split_at_mut(k);
+                let (c, d) = std::mem::take(&mut rest_id).split_at_mut(k);
+                gs.push((a, c));
+                rest_g = b;
+                rest_id = d;
+            }
+            gs.into_par_iter().enumerate().for_each(|(c, (g, gid))| {
+                let mut k = 0;
+                for i in range(c) {
+                    walls.ghosts_of(&x[i], &v[i], rho[i], id[i], mass, eos, |s, sid| {
+                        g[k] = s;
+                        gid[k] = sid;
+                        k += 1;
+                    });
+                }
+            });
         }
         for i in 0..halo.len() {
+            let (g, gid) = (&mut self.ghosts, &mut self.ghost_id);
             walls.ghosts_of(
                 &halo.x[i],
                 &halo.v[i],
@@ -133,8 +168,10 @@ impl<const D: usize> Neighborhood<D> {
                 halo.id[i],
                 mass,
                 eos,
-                &mut self.ghosts,
-                &mut self.ghost_id,
+                |s, sid| {
+                    g.push(s);
+                    gid.push(sid);
+                },
             );
         }
         let nf = x.len();
@@ -167,7 +204,9 @@ impl<const D: usize> Neighborhood<D> {
         let stride = n + LANES;
         self.len = n;
         self.stride = stride;
-        self.data.resize(stride * (2 * D + 3), 0.0);
+        let ncomp = if self.with_rho { 2 * D + 3 } else { 2 * D + 2 };
+        reserve_with_headroom(&mut self.data, stride * ncomp);
+        self.data.resize(stride * ncomp, 0.0);
         let order = self.grid.order();
         self.data
             .par_chunks_mut(stride)
@@ -207,6 +246,14 @@ impl<const D: usize> Neighborhood<D> {
                 let pad = if c == 2 * D { 1.0 } else { 0.0 };
                 out[n..].iter_mut().for_each(|o| *o = pad);
             });
+    }
+}
+
+/// Makes room for `n` elements with 1/32 headroom, instead of Vec's doubling, so that the
+/// buffers rebuilt at every evaluation stay close to their size.
+pub fn reserve_with_headroom<T>(v: &mut Vec<T>, n: usize) {
+    if v.capacity() < n {
+        v.reserve_exact(n + n / 32 - v.len());
     }
 }
 
@@ -336,7 +383,11 @@ fn chunk<const D: usize, const VISC: bool, const DIFF: bool>(
     let pvel: [&[f64]; D] = std::array::from_fn(|k| nb.comp(D + k));
     let pvol = nb.comp(2 * D);
     let ppv = nb.comp(2 * D + 1);
-    let prho = nb.comp(2 * D + 2);
+    let prho = if VISC || DIFF {
+        nb.comp(2 * D + 2)
+    } else {
+        &[]
+    };
     let mut pairs = 0u64;
     for (k, (a, d)) in ac.iter_mut().zip(dr.iter_mut()).enumerate() {
         let i = first + k;
