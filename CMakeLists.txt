@@ -1,0 +1,264 @@
+# houle: builds the Rust library through cargo (release), exports houle::houle (the shared
+# library, C API) and houle::houle_fortran (the Fortran module), builds the C and Fortran
+# examples and tests, registers them with ctest, and installs a CMake package and a
+# pkg-config file.
+#
+#   cmake -S . -B build && cmake --build build && ctest --test-dir build --output-on-failure
+#
+# Options:
+#   HOULE_WITH_FORTRAN  the Fortran module, example and tests (default: ON when a Fortran
+#                       compiler is found)
+#   HOULE_WITH_MPI      the MPI layer: not yet supported (default OFF)
+#   HOULE_CARGO_TARGET_DIR  cargo's target directory (default: <source>/target)
+cmake_minimum_required(VERSION 3.16)
+
+# One version, in Cargo.toml's [package] table.
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/Cargo.toml" _houle_version_line
+     REGEX "^version *= *\"[0-9]+\\.[0-9]+\\.[0-9]+" LIMIT_COUNT 1)
+string(REGEX REPLACE "^version *= *\"([0-9]+\\.[0-9]+\\.[0-9]+).*" "\\1" HOULE_VERSION
+       "${_houle_version_line}")
+if(NOT HOULE_VERSION MATCHES "^[0-9]+\\.[0-9]+\\.[0-9]+$")
+  message(FATAL_ERROR "cannot read the package version from Cargo.toml")
+endif()
+
+project(houle
+  VERSION ${HOULE_VERSION}
+  DESCRIPTION "Weakly-compressible SPH for coastal engineering, with a C ABI"
+  LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type of the C and Fortran code" FORCE)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+include(CheckLanguage)
+
+option(HOULE_WITH_MPI "Build the MPI layer (not yet supported)" OFF)
+if(HOULE_WITH_MPI)
+  message(FATAL_ERROR
+    "HOULE_WITH_MPI=ON is not yet supported: houle has no MPI layer yet. "
+    "Configure with -DHOULE_WITH_MPI=OFF (the default).")
+endif()
+
+check_language(Fortran)
+if(CMAKE_Fortran_COMPILER)
+  set(_houle_fortran_default ON)
+else()
+  set(_houle_fortran_default OFF)
+endif()
+option(HOULE_WITH_FORTRAN "Build the Fortran module, example and tests" ${_houle_fortran_default})
+if(HOULE_WITH_FORTRAN)
+  enable_language(Fortran)
+endif()
+
+# ---- the Rust library, built by cargo ---------------------------------------------------
+find_program(HOULE_CARGO cargo HINTS "$ENV{CARGO_HOME}/bin" "$ENV{HOME}/.cargo/bin")
+if(NOT HOULE_CARGO)
+  message(FATAL_ERROR "cargo not found: install Rust (https://rustup.rs) or set HOULE_CARGO")
+endif()
+set(HOULE_CARGO_TARGET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/target" CACHE PATH
+    "cargo's target directory")
+set(HOULE_CARGO_FLAGS "" CACHE STRING "Extra flags for `cargo build` (a ;-list)")
+
+set(HOULE_SONAME "libhoule.so.${PROJECT_VERSION_MAJOR}")
+set(HOULE_LIBRARY_FILE "libhoule.so.${PROJECT_VERSION}")
+set(HOULE_LIBRARY_DIR "${CMAKE_CURRENT_BINARY_DIR}/lib")
+set(HOULE_LIBRARY "${HOULE_LIBRARY_DIR}/${HOULE_LIBRARY_FILE}")
+set(HOULE_RUNNER "${CMAKE_CURRENT_BINARY_DIR}/bin/houle")
+set(_cargo_out "${HOULE_CARGO_TARGET_DIR}/release")
+
+# cargo decides what is out of date; the copies below change only when the library does,
+# so nothing relinks needlessly. The build tree gets libhoule.so.X.Y.Z with its SONAME
+# link libhoule.so.X (which programs load) and the development link libhoule.so.
+add_custom_target(houle_cargo ALL
+  COMMAND ${CMAKE_COMMAND} -E env "CARGO_TARGET_DIR=${HOULE_CARGO_TARGET_DIR}"
+          "${HOULE_CARGO}" build --release --lib --bin houle ${HOULE_CARGO_FLAGS}
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${HOULE_LIBRARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/bin"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_cargo_out}/libhoule.so" "${HOULE_LIBRARY}"
+  COMMAND ${CMAKE_COMMAND} -E create_symlink "${HOULE_LIBRARY_FILE}" "${HOULE_LIBRARY_DIR}/${HOULE_SONAME}"
+  COMMAND ${CMAKE_COMMAND} -E create_symlink "${HOULE_SONAME}" "${HOULE_LIBRARY_DIR}/libhoule.so"
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_cargo_out}/houle" "${HOULE_RUNNER}"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
+  BYPRODUCTS "${HOULE_LIBRARY}" "${HOULE_RUNNER}"
+  COMMENT "cargo build --release (libhoule.so and the runner)"
+  USES_TERMINAL
+  VERBATIM)
+
+add_library(houle::houle SHARED IMPORTED GLOBAL)
+set_target_properties(houle::houle PROPERTIES
+  IMPORTED_LOCATION "${HOULE_LIBRARY}"
+  IMPORTED_SONAME "${HOULE_SONAME}"
+  INTERFACE_INCLUDE_DIRECTORIES "${CMAKE_CURRENT_SOURCE_DIR}/include")
+
+# ---- the Fortran module -------------------------------------------------------------------
+set(HOULE_FORTRAN_FLAGS -std=f2018 -Wall -Wextra -Werror -pedantic -fimplicit-none)
+if(HOULE_WITH_FORTRAN)
+  add_library(houle_fortran STATIC include/houle.f90)
+  set_target_properties(houle_fortran PROPERTIES
+    Fortran_MODULE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/fortran"
+    POSITION_INDEPENDENT_CODE ON
+    EXPORT_NAME houle_fortran)
+  if(CMAKE_Fortran_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(houle_fortran PRIVATE ${HOULE_FORTRAN_FLAGS})
+  endif()
+  target_include_directories(houle_fortran PUBLIC
+    "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/fortran>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/houle/fortran>")
+  target_link_libraries(houle_fortran PUBLIC houle::houle)
+  add_library(houle::houle_fortran ALIAS houle_fortran)
+endif()
+
+# ---- examples and test programs --------------------------------------------------------
+set(HOULE_C_FLAGS -Wall -Wextra -Werror -pedantic)
+
+function(houle_c_program name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE houle::houle m)
+  target_compile_options(${name} PRIVATE ${HOULE_C_FLAGS})
+  set_target_properties(${name} PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+  add_dependencies(${name} houle_cargo)
+endfunction()
+
+houle_c_program(dam_break examples_c/dam_break.c)
+houle_c_program(bench_step examples_c/bench_step.c)
+houle_c_program(test_errors tests/c/test_errors.c)
+houle_c_program(test_api tests/c/test_api.c)
+houle_c_program(test_header_c99 tests/c/test_header_c99.c)
+add_executable(compare_csv tests/c/compare_csv.c)
+target_link_libraries(compare_csv PRIVATE m)
+target_compile_options(compare_csv PRIVATE ${HOULE_C_FLAGS})
+set_target_properties(compare_csv PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF)
+
+add_executable(test_header_cxx tests/c/test_header_cxx.cpp)
+target_link_libraries(test_header_cxx PRIVATE houle::houle)
+target_compile_options(test_header_cxx PRIVATE ${HOULE_C_FLAGS})
+set_target_properties(test_header_cxx PROPERTIES
+  CXX_STANDARD 11 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+add_dependencies(test_header_cxx houle_cargo)
+
+if(HOULE_WITH_FORTRAN)
+  function(houle_fortran_program name)
+    add_executable(${name} ${ARGN})
+    target_link_libraries(${name} PRIVATE houle::houle_fortran)
+    if(CMAKE_Fortran_COMPILER_ID STREQUAL "GNU")
+      # exact comparisons of reals are deliberate in the tests
+      target_compile_options(${name} PRIVATE ${HOULE_FORTRAN_FLAGS} -Wno-compare-reals)
+    endif()
+    add_dependencies(${name} houle_cargo)
+  endfunction()
+  houle_fortran_program(dam_break_f examples_fortran/dam_break.f90)
+  houle_fortran_program(test_api_f tests/fortran/test_api.f90)
+  houle_fortran_program(test_error_stop_f tests/fortran/test_error_stop.f90)
+endif()
+
+# ---- tests -------------------------------------------------------------------------------
+enable_testing()
+set(HOULE_SCENE "${CMAKE_CURRENT_SOURCE_DIR}/scenes/dam_break.toml")
+# The examples run the dam break to this time in the tests (the surge front moves from
+# 1.19 m to 1.9 m), sampled every 0.001 s like the runner, so both see the same steps.
+set(HOULE_TEST_END_TIME "0.3" CACHE STRING "End time (s) of the dam-break runs in ctest")
+set(HOULE_VALGRIND_END_TIME "0.002" CACHE STRING "End time (s) of the runs under valgrind")
+set(_agree "${CMAKE_CURRENT_BINARY_DIR}/agreement")
+file(MAKE_DIRECTORY "${_agree}")
+
+add_test(NAME c_test_api COMMAND test_api "${HOULE_SCENE}")
+add_test(NAME c_test_errors COMMAND test_errors "${HOULE_SCENE}")
+add_test(NAME c_header_c99 COMMAND test_header_c99)
+add_test(NAME c_header_cxx COMMAND test_header_cxx)
+
+add_test(NAME runner_dam_break
+  COMMAND "${HOULE_RUNNER}" run "${HOULE_SCENE}" --out "${_agree}/rust"
+          --end-time ${HOULE_TEST_END_TIME} --quiet)
+set_tests_properties(runner_dam_break PROPERTIES FIXTURES_SETUP runner_csv)
+
+add_test(NAME example_c_dam_break
+  COMMAND dam_break "${HOULE_SCENE}" "${_agree}/dam_break_c.csv" 0.001 ${HOULE_TEST_END_TIME})
+set_tests_properties(example_c_dam_break PROPERTIES FIXTURES_SETUP c_csv)
+add_test(NAME agreement_c_runner
+  COMMAND compare_csv "${_agree}/rust/probes.csv" "${_agree}/dam_break_c.csv" 0)
+set_tests_properties(agreement_c_runner PROPERTIES FIXTURES_REQUIRED "runner_csv;c_csv")
+
+find_program(HOULE_VALGRIND valgrind)
+if(HOULE_VALGRIND)
+  set(_vg "${HOULE_VALGRIND}" --error-exitcode=1 --leak-check=full
+          --errors-for-leak-kinds=definite,indirect --show-leak-kinds=definite,indirect)
+  add_test(NAME valgrind_c_dam_break
+    COMMAND ${_vg} $<TARGET_FILE:dam_break> "${HOULE_SCENE}" "${_agree}/dam_break_vg.csv"
+            0.001 ${HOULE_VALGRIND_END_TIME})
+  add_test(NAME valgrind_c_test_errors COMMAND ${_vg} $<TARGET_FILE:test_errors> "${HOULE_SCENE}")
+  set_tests_properties(valgrind_c_dam_break valgrind_c_test_errors PROPERTIES
+    ENVIRONMENT "HOULE_NUM_THREADS=2" LABELS valgrind)
+else()
+  message(WARNING "valgrind not found: the valgrind tests are not registered")
+endif()
+
+if(HOULE_WITH_FORTRAN)
+  add_test(NAME fortran_test_api COMMAND test_api_f "${HOULE_SCENE}")
+  add_test(NAME fortran_error_stop COMMAND test_error_stop_f)
+  set_tests_properties(fortran_error_stop PROPERTIES
+    PASS_REGULAR_EXPRESSION "houle: HOULE_ERR_IO: houle_create: I/O error: cannot read scene file /nonexistent/scene.toml"
+    FAIL_REGULAR_EXPRESSION "FAIL")
+  add_test(NAME example_fortran_dam_break
+    COMMAND dam_break_f "${HOULE_SCENE}" "${_agree}/dam_break_f.csv" 0.001 ${HOULE_TEST_END_TIME})
+  set_tests_properties(example_fortran_dam_break PROPERTIES FIXTURES_SETUP fortran_csv)
+  add_test(NAME agreement_fortran_runner
+    COMMAND compare_csv "${_agree}/rust/probes.csv" "${_agree}/dam_break_f.csv" 0)
+  set_tests_properties(agreement_fortran_runner PROPERTIES
+    FIXTURES_REQUIRED "runner_csv;fortran_csv")
+endif()
+
+# A separate project finds the installed package and links against it.
+add_test(NAME cmake_consumer
+  COMMAND "${CMAKE_COMMAND}"
+          "-DHOULE_BUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+          "-DHOULE_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+          "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer"
+          "-DWITH_FORTRAN=${HOULE_WITH_FORTRAN}"
+          "-DCMAKE_GENERATOR=${CMAKE_GENERATOR}"
+          "-DC_COMPILER=${CMAKE_C_COMPILER}"
+          "-DFortran_COMPILER=${CMAKE_Fortran_COMPILER}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_consumer/run.cmake")
+
+# ---- install ---------------------------------------------------------------------------
+set(HOULE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/houle")
+install(FILES "${HOULE_LIBRARY}" "${HOULE_LIBRARY_DIR}/${HOULE_SONAME}" "${HOULE_LIBRARY_DIR}/libhoule.so"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+              WORLD_READ WORLD_EXECUTE)
+install(PROGRAMS "${HOULE_RUNNER}" DESTINATION "${CMAKE_INSTALL_BINDIR}")
+install(FILES include/houle.h include/houle.f90 DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+
+if(HOULE_WITH_FORTRAN)
+  install(TARGETS houle_fortran EXPORT houleFortranTargets
+    ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
+  install(FILES "${CMAKE_CURRENT_BINARY_DIR}/fortran/houle.mod"
+    DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/houle/fortran")
+  install(EXPORT houleFortranTargets NAMESPACE houle::
+    DESTINATION "${HOULE_INSTALL_CMAKEDIR}")
+  set(HOULE_Fortran_COMPILER_ID "${CMAKE_Fortran_COMPILER_ID}")
+  set(HOULE_Fortran_COMPILER_VERSION "${CMAKE_Fortran_COMPILER_VERSION}")
+endif()
+
+configure_package_config_file(cmake/houleConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/houleConfig.cmake"
+  INSTALL_DESTINATION "${HOULE_INSTALL_CMAKEDIR}"
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_LIBDIR)
+# 0.x releases may break the ABI at each minor version; from 1.0 on, at each major one.
+if(PROJECT_VERSION_MAJOR EQUAL 0)
+  set(_houle_compat SameMinorVersion)
+else()
+  set(_houle_compat SameMajorVersion)
+endif()
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/houleConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY ${_houle_compat})
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/houleConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/houleConfigVersion.cmake"
+  DESTINATION "${HOULE_INSTALL_CMAKEDIR}")
+
+# the .pc file finds the prefix from its own location (pkg-config's ${pcfiledir})
+file(RELATIVE_PATH HOULE_PC_TO_PREFIX "/prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/prefix")
+string(REGEX REPLACE "/$" "" HOULE_PC_TO_PREFIX "${HOULE_PC_TO_PREFIX}")
+configure_file(cmake/houle.pc.in "${CMAKE_CURRENT_BINARY_DIR}/houle.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/houle.pc"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

@@ -1,0 +1,597 @@
+!> houle.f90: the Fortran interface of houle, a weakly-compressible SPH solver for coastal
+!> engineering. Written by hand over include/houle.h (tests/header.rs checks that every C
+!> function and status is bound here, and tests/fortran/test_api.f90 calls every public
+!> procedure). Fortran 2018 (gfortran >= 9), iso_c_binding.
+!>
+!> Conventions:
+!> - a simulation is a type(c_ptr) handle: create it with houle_create or
+!>   houle_create_from_toml, release it with houle_destroy (which nullifies it);
+!> - every procedure that can fail takes an optional last argument `status` (default
+!>   integer). When present it receives HOULE_OK (0) or the failure's status, and the
+!>   caller reads houle_last_error_message(). When absent, a failure stops the program
+!>   (error stop) with the status name and the message;
+!> - outputs are changed only on success (they are intent(inout));
+!> - string arguments are character(len=*); trailing blanks are stripped;
+!> - probe indices are 1-BASED here (1 = the scene's first [[probe]]), unlike the C API;
+!> - kinds: particle counts and step counts are integer(c_int64_t); dimensions, probe
+!>   counts and probe indices are integer(c_int32_t); reals are real(c_double);
+!> - units are SI: s, m, m/s, kg/m^3, Pa;
+!> - field arrays (positions, velocities) can be rank 1, dim values per particle
+!>   interleaved, or rank 2 with shape (dim, n); the array must hold at least
+!>   dim * particle_count values (a larger one keeps its extra values);
+!> - "collective once MPI exists" (see houle.h): with the MPI build, every rank must make
+!>   that call, in the same order.
+module houle
+    use, intrinsic :: iso_c_binding, only: c_ptr, c_null_ptr, c_char, c_null_char, &
+        c_int32_t, c_int64_t, c_double, c_size_t, c_associated, c_f_pointer
+    implicit none
+    private
+
+    !> Status codes: the values of houle_status in houle.h.
+    enum, bind(c)
+        enumerator :: HOULE_OK = 0
+        enumerator :: HOULE_ERR_NULL_ARGUMENT = 1
+        enumerator :: HOULE_ERR_INVALID_ARGUMENT = 2
+        enumerator :: HOULE_ERR_SCENE = 3
+        enumerator :: HOULE_ERR_IO = 4
+        enumerator :: HOULE_ERR_UNSTABLE = 5
+        enumerator :: HOULE_ERR_MPI = 6
+        enumerator :: HOULE_ERR_PANIC = 7
+        enumerator :: HOULE_ERR_BUFFER_TOO_SHORT = 8
+        enumerator :: HOULE_ERR_NOT_FOUND = 9
+    end enum
+
+    public :: HOULE_OK, HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT, &
+        HOULE_ERR_SCENE, HOULE_ERR_IO, HOULE_ERR_UNSTABLE, HOULE_ERR_MPI, HOULE_ERR_PANIC, &
+        HOULE_ERR_BUFFER_TOO_SHORT, HOULE_ERR_NOT_FOUND
+    public :: houle_version, houle_status_name, houle_last_error_message
+    public :: houle_create, houle_create_from_toml, houle_destroy
+    public :: houle_step, houle_step_limited, houle_advance
+    public :: houle_time, houle_dt, houle_end_time, houle_step_count, houle_has_failed
+    public :: houle_dim, houle_particle_count
+    public :: houle_get_positions, houle_get_velocities, houle_get_densities, &
+        houle_get_pressures
+    public :: houle_probe_count, houle_probe_index, houle_probe_name, houle_probe, &
+        houle_probe_by_index, houle_get_probe_values
+
+    !> Positions (m) into a rank-1 array (interleaved) or a (dim, n) array.
+    interface houle_get_positions
+        module procedure get_positions_1d, get_positions_2d
+    end interface houle_get_positions
+
+    !> Velocities (m/s) into a rank-1 array (interleaved) or a (dim, n) array.
+    interface houle_get_velocities
+        module procedure get_velocities_1d, get_velocities_2d
+    end interface houle_get_velocities
+
+    ! The C functions, one interface each (private: call the wrappers below).
+    interface
+        function c_houle_version() bind(C, name="houle_version") result(p)
+            import :: c_ptr
+            type(c_ptr) :: p
+        end function c_houle_version
+
+        function c_houle_status_name(status) bind(C, name="houle_status_name") result(p)
+            import :: c_ptr, c_int32_t
+            integer(c_int32_t), value :: status
+            type(c_ptr) :: p
+        end function c_houle_status_name
+
+        function c_houle_last_error_message() bind(C, name="houle_last_error_message") result(p)
+            import :: c_ptr
+            type(c_ptr) :: p
+        end function c_houle_last_error_message
+
+        function c_houle_create(scene_path, out) bind(C, name="houle_create") result(s)
+            import :: c_ptr, c_char, c_int32_t
+            character(kind=c_char), intent(in) :: scene_path(*)
+            type(c_ptr), intent(inout) :: out
+            integer(c_int32_t) :: s
+        end function c_houle_create
+
+        function c_houle_create_from_toml(scene_toml, out) &
+            bind(C, name="houle_create_from_toml") result(s)
+            import :: c_ptr, c_char, c_int32_t
+            character(kind=c_char), intent(in) :: scene_toml(*)
+            type(c_ptr), intent(inout) :: out
+            integer(c_int32_t) :: s
+        end function c_houle_create_from_toml
+
+        subroutine c_houle_destroy(sim) bind(C, name="houle_destroy")
+            import :: c_ptr
+            type(c_ptr), value :: sim
+        end subroutine c_houle_destroy
+
+        function c_houle_step(sim, dt_taken) bind(C, name="houle_step") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: dt_taken
+            integer(c_int32_t) :: s
+        end function c_houle_step
+
+        function c_houle_step_limited(sim, dt_max, dt_taken) &
+            bind(C, name="houle_step_limited") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), value :: dt_max
+            real(c_double), intent(inout) :: dt_taken
+            integer(c_int32_t) :: s
+        end function c_houle_step_limited
+
+        function c_houle_advance(sim, t_end) bind(C, name="houle_advance") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), value :: t_end
+            integer(c_int32_t) :: s
+        end function c_houle_advance
+
+        function c_houle_time(sim, t) bind(C, name="houle_time") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: t
+            integer(c_int32_t) :: s
+        end function c_houle_time
+
+        function c_houle_dt(sim, dt) bind(C, name="houle_dt") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: dt
+            integer(c_int32_t) :: s
+        end function c_houle_dt
+
+        function c_houle_end_time(sim, t_end) bind(C, name="houle_end_time") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: t_end
+            integer(c_int32_t) :: s
+        end function c_houle_end_time
+
+        function c_houle_step_count(sim, steps) bind(C, name="houle_step_count") result(s)
+            import :: c_ptr, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            integer(c_int64_t), intent(inout) :: steps
+            integer(c_int32_t) :: s
+        end function c_houle_step_count
+
+        function c_houle_has_failed(sim, failed) bind(C, name="houle_has_failed") result(s)
+            import :: c_ptr, c_int32_t
+            type(c_ptr), value :: sim
+            integer(c_int32_t), intent(inout) :: failed
+            integer(c_int32_t) :: s
+        end function c_houle_has_failed
+
+        function c_houle_dim(sim, dim) bind(C, name="houle_dim") result(s)
+            import :: c_ptr, c_int32_t
+            type(c_ptr), value :: sim
+            integer(c_int32_t), intent(inout) :: dim
+            integer(c_int32_t) :: s
+        end function c_houle_dim
+
+        function c_houle_particle_count(sim, n) bind(C, name="houle_particle_count") result(s)
+            import :: c_ptr, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            integer(c_int64_t), intent(inout) :: n
+            integer(c_int32_t) :: s
+        end function c_houle_particle_count
+
+        function c_houle_get_positions(sim, xy, len) bind(C, name="houle_get_positions") result(s)
+            import :: c_ptr, c_double, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: xy(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_get_positions
+
+        function c_houle_get_velocities(sim, uv, len) &
+            bind(C, name="houle_get_velocities") result(s)
+            import :: c_ptr, c_double, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: uv(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_get_velocities
+
+        function c_houle_get_densities(sim, rho, len) bind(C, name="houle_get_densities") result(s)
+            import :: c_ptr, c_double, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: rho(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_get_densities
+
+        function c_houle_get_pressures(sim, p, len) bind(C, name="houle_get_pressures") result(s)
+            import :: c_ptr, c_double, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: p(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_get_pressures
+
+        function c_houle_probe_count(sim, n) bind(C, name="houle_probe_count") result(s)
+            import :: c_ptr, c_int32_t
+            type(c_ptr), value :: sim
+            integer(c_int32_t), intent(inout) :: n
+            integer(c_int32_t) :: s
+        end function c_houle_probe_count
+
+        function c_houle_probe_index(sim, name, index) bind(C, name="houle_probe_index") result(s)
+            import :: c_ptr, c_char, c_int32_t
+            type(c_ptr), value :: sim
+            character(kind=c_char), intent(in) :: name(*)
+            integer(c_int32_t), intent(inout) :: index
+            integer(c_int32_t) :: s
+        end function c_houle_probe_index
+
+        function c_houle_probe_name(sim, index, name, len) bind(C, name="houle_probe_name") result(s)
+            import :: c_ptr, c_char, c_int32_t, c_int64_t
+            type(c_ptr), value :: sim
+            integer(c_int32_t), value :: index
+            character(kind=c_char), intent(inout) :: name(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_probe_name
+
+        function c_houle_probe(sim, name, value) bind(C, name="houle_probe") result(s)
+            import :: c_ptr, c_char, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            character(kind=c_char), intent(in) :: name(*)
+            real(c_double), intent(inout) :: value
+            integer(c_int32_t) :: s
+        end function c_houle_probe
+
+        function c_houle_probe_by_index(sim, index, value) &
+            bind(C, name="houle_probe_by_index") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            integer(c_int32_t), value :: index
+            real(c_double), intent(inout) :: value
+            integer(c_int32_t) :: s
+        end function c_houle_probe_by_index
+
+        function c_houle_get_probe_values(sim, values, len) &
+            bind(C, name="houle_get_probe_values") result(s)
+            import :: c_ptr, c_double, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: values(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_get_probe_values
+
+        ! from the C library, to read the strings houle returns
+        function c_strlen(s) bind(C, name="strlen") result(n)
+            import :: c_ptr, c_size_t
+            type(c_ptr), value :: s
+            integer(c_size_t) :: n
+        end function c_strlen
+    end interface
+
+contains
+
+    ! ---- helpers --------------------------------------------------------------------------
+
+    !> A copy of a NUL-terminated C string owned by houle.
+    function from_c(p) result(s)
+        type(c_ptr), intent(in) :: p
+        character(len=:), allocatable :: s
+        character(kind=c_char), pointer :: chars(:)
+        integer :: i, n
+        if (.not. c_associated(p)) then
+            s = ''
+            return
+        end if
+        n = int(c_strlen(p))
+        call c_f_pointer(p, chars, [n])
+        allocate (character(len=n) :: s)
+        do i = 1, n
+            s(i:i) = chars(i)
+        end do
+    end function from_c
+
+    !> `s` without its trailing blanks, NUL-terminated, for C.
+    pure function to_c(s) result(c)
+        character(len=*), intent(in) :: s
+        character(kind=c_char, len=:), allocatable :: c
+        c = trim(s)//c_null_char
+    end function to_c
+
+    !> Hands `st` to the caller through `status`, or stops on a failure when it is absent.
+    subroutine finish(st, status)
+        integer(c_int32_t), intent(in) :: st
+        integer, intent(out), optional :: status
+        character(len=:), allocatable :: message
+        if (present(status)) then
+            status = int(st)
+        else if (st /= HOULE_OK) then
+            message = "houle: "//houle_status_name(int(st))//": "//houle_last_error_message()
+            error stop message
+        end if
+    end subroutine finish
+
+    ! ---- strings ----------------------------------------------------------------------------
+
+    !> The library's version, "MAJOR.MINOR.PATCH".
+    function houle_version() result(v)
+        character(len=:), allocatable :: v
+        v = from_c(c_houle_version())
+    end function houle_version
+
+    !> The name of a status ("HOULE_OK", "HOULE_ERR_SCENE", ...; "HOULE_UNKNOWN_STATUS"
+    !> for other values).
+    function houle_status_name(status) result(name)
+        integer, intent(in) :: status
+        character(len=:), allocatable :: name
+        name = from_c(c_houle_status_name(int(status, c_int32_t)))
+    end function houle_status_name
+
+    !> The message of the last failed call on this thread ("" if none), naming the C
+    !> function and the problem. Successful calls leave it unchanged.
+    function houle_last_error_message() result(message)
+        character(len=:), allocatable :: message
+        message = from_c(c_houle_last_error_message())
+    end function houle_last_error_message
+
+    ! ---- life cycle -------------------------------------------------------------------------
+
+    !> Creates a simulation from the scene file `scene_path` (TOML). On success `sim` is a
+    !> new handle, to be released with houle_destroy. Collective once MPI exists.
+    subroutine houle_create(scene_path, sim, status)
+        character(len=*), intent(in) :: scene_path
+        type(c_ptr), intent(inout) :: sim
+        integer, intent(out), optional :: status
+        call finish(c_houle_create(to_c(scene_path), sim), status)
+    end subroutine houle_create
+
+    !> Creates a simulation from the text of a scene (lines separated by new_line('a')).
+    !> Collective once MPI exists.
+    subroutine houle_create_from_toml(scene_toml, sim, status)
+        character(len=*), intent(in) :: scene_toml
+        type(c_ptr), intent(inout) :: sim
+        integer, intent(out), optional :: status
+        call finish(c_houle_create_from_toml(to_c(scene_toml), sim), status)
+    end subroutine houle_create_from_toml
+
+    !> Releases a simulation and sets `sim` to c_null_ptr; a null handle is a no-op.
+    !> Collective once MPI exists (destroy before MPI_Finalize).
+    subroutine houle_destroy(sim)
+        type(c_ptr), intent(inout) :: sim
+        call c_houle_destroy(sim)
+        sim = c_null_ptr
+    end subroutine houle_destroy
+
+    ! ---- time stepping ----------------------------------------------------------------------
+
+    !> One adaptive step; `dt_taken` (s) receives the step taken. Collective once MPI exists.
+    subroutine houle_step(sim, dt_taken, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), optional :: dt_taken
+        integer, intent(out), optional :: status
+        real(c_double) :: dt
+        integer(c_int32_t) :: st
+        st = c_houle_step(sim, dt)
+        if (st == HOULE_OK .and. present(dt_taken)) dt_taken = dt
+        call finish(st, status)
+    end subroutine houle_step
+
+    !> One adaptive step of at most `dt_max` (s, > 0). Collective once MPI exists.
+    subroutine houle_step_limited(sim, dt_max, dt_taken, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(in) :: dt_max
+        real(c_double), intent(inout), optional :: dt_taken
+        integer, intent(out), optional :: status
+        real(c_double) :: dt
+        integer(c_int32_t) :: st
+        st = c_houle_step_limited(sim, dt_max, dt)
+        if (st == HOULE_OK .and. present(dt_taken)) dt_taken = dt
+        call finish(st, status)
+    end subroutine houle_step_limited
+
+    !> Steps until the time `t_end` (s), landing on it exactly. Collective once MPI exists.
+    subroutine houle_advance(sim, t_end, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(in) :: t_end
+        integer, intent(out), optional :: status
+        call finish(c_houle_advance(sim, t_end), status)
+    end subroutine houle_advance
+
+    ! ---- state ------------------------------------------------------------------------------
+
+    !> The current physical time (s).
+    subroutine houle_time(sim, t, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout) :: t
+        integer, intent(out), optional :: status
+        call finish(c_houle_time(sim, t), status)
+    end subroutine houle_time
+
+    !> The last step taken (s); 0 before the first step.
+    subroutine houle_dt(sim, dt, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout) :: dt
+        integer, intent(out), optional :: status
+        call finish(c_houle_dt(sim, dt), status)
+    end subroutine houle_dt
+
+    !> The scene's end_time (s).
+    subroutine houle_end_time(sim, t_end, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout) :: t_end
+        integer, intent(out), optional :: status
+        call finish(c_houle_end_time(sim, t_end), status)
+    end subroutine houle_end_time
+
+    !> The number of steps taken so far.
+    subroutine houle_step_count(sim, steps, status)
+        type(c_ptr), intent(in) :: sim
+        integer(c_int64_t), intent(inout) :: steps
+        integer, intent(out), optional :: status
+        call finish(c_houle_step_count(sim, steps), status)
+    end subroutine houle_step_count
+
+    !> Whether an instability stopped the simulation.
+    subroutine houle_has_failed(sim, failed, status)
+        type(c_ptr), intent(in) :: sim
+        logical, intent(inout) :: failed
+        integer, intent(out), optional :: status
+        integer(c_int32_t) :: f, st
+        st = c_houle_has_failed(sim, f)
+        if (st == HOULE_OK) failed = f /= 0
+        call finish(st, status)
+    end subroutine houle_has_failed
+
+    !> The number of space dimensions (2 or 3).
+    subroutine houle_dim(sim, dim, status)
+        type(c_ptr), intent(in) :: sim
+        integer(c_int32_t), intent(inout) :: dim
+        integer, intent(out), optional :: status
+        call finish(c_houle_dim(sim, dim), status)
+    end subroutine houle_dim
+
+    !> The number of fluid particles (this rank's, once MPI exists).
+    subroutine houle_particle_count(sim, n, status)
+        type(c_ptr), intent(in) :: sim
+        integer(c_int64_t), intent(inout) :: n
+        integer, intent(out), optional :: status
+        call finish(c_houle_particle_count(sim, n), status)
+    end subroutine houle_particle_count
+
+    ! ---- particle fields --------------------------------------------------------------------
+
+    subroutine get_positions_1d(sim, xy, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: xy(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_positions(sim, xy, size(xy, kind=c_int64_t)), status)
+    end subroutine get_positions_1d
+
+    subroutine get_positions_2d(sim, xy, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: xy(:, :)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_positions(sim, xy, size(xy, kind=c_int64_t)), status)
+    end subroutine get_positions_2d
+
+    subroutine get_velocities_1d(sim, uv, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: uv(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_velocities(sim, uv, size(uv, kind=c_int64_t)), status)
+    end subroutine get_velocities_1d
+
+    subroutine get_velocities_2d(sim, uv, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: uv(:, :)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_velocities(sim, uv, size(uv, kind=c_int64_t)), status)
+    end subroutine get_velocities_2d
+
+    !> Densities (kg/m^3), one per particle; `rho` must hold particle_count values.
+    subroutine houle_get_densities(sim, rho, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: rho(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_densities(sim, rho, size(rho, kind=c_int64_t)), status)
+    end subroutine houle_get_densities
+
+    !> Pressures (Pa), one per particle; `p` must hold particle_count values.
+    subroutine houle_get_pressures(sim, p, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: p(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_pressures(sim, p, size(p, kind=c_int64_t)), status)
+    end subroutine houle_get_pressures
+
+    ! ---- probes -----------------------------------------------------------------------------
+
+    !> The number of probes of the scene.
+    subroutine houle_probe_count(sim, n, status)
+        type(c_ptr), intent(in) :: sim
+        integer(c_int32_t), intent(inout) :: n
+        integer, intent(out), optional :: status
+        call finish(c_houle_probe_count(sim, n), status)
+    end subroutine houle_probe_count
+
+    !> The 1-based index of the probe called `name` (HOULE_ERR_NOT_FOUND if none).
+    subroutine houle_probe_index(sim, name, index, status)
+        type(c_ptr), intent(in) :: sim
+        character(len=*), intent(in) :: name
+        integer(c_int32_t), intent(inout) :: index
+        integer, intent(out), optional :: status
+        integer(c_int32_t) :: i, st
+        st = c_houle_probe_index(sim, to_c(name), i)
+        if (st == HOULE_OK) index = i + 1
+        call finish(st, status)
+    end subroutine houle_probe_index
+
+    !> The name of the probe at the 1-based `index`.
+    subroutine houle_probe_name(sim, index, name, status)
+        type(c_ptr), intent(in) :: sim
+        integer(c_int32_t), intent(in) :: index
+        character(len=:), allocatable, intent(inout) :: name
+        integer, intent(out), optional :: status
+        character(kind=c_char), allocatable :: buf(:)
+        integer(c_int64_t) :: room
+        integer(c_int32_t) :: st
+        integer :: i, n
+        room = 64
+        do
+            allocate (buf(room))
+            st = c_houle_probe_name(sim, c_index(index), buf, room)
+            if (st /= HOULE_ERR_BUFFER_TOO_SHORT .or. room >= 2_c_int64_t**20) exit
+            deallocate (buf)
+            room = room*8
+        end do
+        if (st == HOULE_OK) then
+            n = 0
+            do while (buf(n + 1) /= c_null_char)
+                n = n + 1
+            end do
+            if (allocated(name)) deallocate (name)
+            allocate (character(len=n) :: name)
+            do i = 1, n
+                name(i:i) = buf(i)
+            end do
+        end if
+        call finish(st, status)
+    end subroutine houle_probe_name
+
+    !> The value of the probe called `name` at the current time (Pa for pressure probes,
+    !> m for front and elevation). Collective once MPI exists.
+    subroutine houle_probe(sim, name, value, status)
+        type(c_ptr), intent(in) :: sim
+        character(len=*), intent(in) :: name
+        real(c_double), intent(inout) :: value
+        integer, intent(out), optional :: status
+        call finish(c_houle_probe(sim, to_c(name), value), status)
+    end subroutine houle_probe
+
+    !> The value of the probe at the 1-based `index` at the current time.
+    !> Collective once MPI exists.
+    subroutine houle_probe_by_index(sim, index, value, status)
+        type(c_ptr), intent(in) :: sim
+        integer(c_int32_t), intent(in) :: index
+        real(c_double), intent(inout) :: value
+        integer, intent(out), optional :: status
+        call finish(c_houle_probe_by_index(sim, c_index(index), value), status)
+    end subroutine houle_probe_by_index
+
+    !> The values of all probes at the current time: values(i) is the probe of 1-based
+    !> index i; `values` must hold probe_count values. Collective once MPI exists.
+    subroutine houle_get_probe_values(sim, values, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: values(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_probe_values(sim, values, size(values, kind=c_int64_t)), status)
+    end subroutine houle_get_probe_values
+
+    !> The C (0-based) index of a Fortran (1-based) one; -1 for any index below 1.
+    pure function c_index(index) result(i)
+        integer(c_int32_t), intent(in) :: index
+        integer(c_int32_t) :: i
+        if (index >= 1) then
+            i = index - 1
+        else
+            i = -1
+        end if
+    end function c_index
+
+end module houle

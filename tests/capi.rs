@@ -1,0 +1,180 @@
+//! The C ABI driven from Rust (the same calls a C host makes), so that `cargo test` alone
+//! covers the boundary; the C and Fortran tests under tests/c and tests/fortran run in ctest.
+
+use houle::capi::*;
+use std::ffi::{CStr, CString, c_char};
+use std::ptr;
+
+const SCENE: &str = r#"
+dim = 2
+end_time = 1.0
+[fluid]
+gravity = [0.0, -9.81]
+reference_depth = 0.2
+[numerics]
+dx = 0.05
+[tank]
+min = [0.0, 0.0]
+max = [1.0, 0.5]
+walls = ["left", "right", "bottom"]
+[[fluid_box]]
+min = [0.0, 0.0]
+max = [0.2, 0.2]
+[[probe]]
+name = "p1"
+kind = "pressure"
+position = [1.0, 0.05]
+[[probe]]
+name = "front"
+kind = "front"
+"#;
+
+fn message() -> String {
+    // SAFETY: never NULL, valid until the next failure on this thread.
+    unsafe { CStr::from_ptr(houle_last_error_message()) }
+        .to_string_lossy()
+        .into_owned()
+}
+
+fn create(text: &str) -> Result<*mut houle_sim, (houle_status, String)> {
+    let c = CString::new(text).unwrap();
+    let mut sim = ptr::null_mut();
+    // SAFETY: valid string and out-pointer.
+    match unsafe { houle_create_from_toml(c.as_ptr(), &mut sim) } {
+        houle_status::HOULE_OK => Ok(sim),
+        s => Err((s, message())),
+    }
+}
+
+#[test]
+fn a_host_loop_through_the_c_abi() {
+    let sim = create(SCENE).unwrap();
+    unsafe {
+        let mut n = 0i64;
+        assert_eq!(houle_particle_count(sim, &mut n), houle_status::HOULE_OK);
+        assert_eq!(n, 16);
+        let name = c"front";
+        let mut i = -1;
+        assert_eq!(
+            houle_probe_index(sim, name.as_ptr(), &mut i),
+            houle_status::HOULE_OK
+        );
+        assert_eq!(i, 1);
+        for k in 1..=5 {
+            let t = k as f64 * 0.002;
+            assert_eq!(houle_advance(sim, t), houle_status::HOULE_OK);
+            let mut now = -1.0;
+            assert_eq!(houle_time(sim, &mut now), houle_status::HOULE_OK);
+            assert_eq!(now, t);
+            let (mut by_name, mut by_index) = (0.0, 0.0);
+            assert_eq!(
+                houle_probe(sim, name.as_ptr(), &mut by_name),
+                houle_status::HOULE_OK
+            );
+            assert_eq!(
+                houle_probe_by_index(sim, i, &mut by_index),
+                houle_status::HOULE_OK
+            );
+            assert_eq!(by_name, by_index);
+            assert!(by_name > 0.17);
+        }
+        let mut xy = vec![f64::NAN; 32];
+        assert_eq!(
+            houle_get_positions(sim, xy.as_mut_ptr(), 32),
+            houle_status::HOULE_OK
+        );
+        assert!(xy.iter().all(|x| x.is_finite()));
+        let mut buf = [0 as c_char; 8];
+        assert_eq!(
+            houle_probe_name(sim, 0, buf.as_mut_ptr(), 8),
+            houle_status::HOULE_OK
+        );
+        assert_eq!(CStr::from_ptr(buf.as_ptr()).to_str().unwrap(), "p1");
+        houle_destroy(sim);
+    }
+}
+
+#[test]
+fn bad_input_gives_a_status_and_a_message() {
+    let (s, m) = create("dim = = 2").unwrap_err();
+    assert_eq!(s, houle_status::HOULE_ERR_SCENE);
+    assert!(m.contains("TOML parse error"), "{m}");
+    let (s, m) = create(&SCENE.replace("dx = 0.05", "dx = -1.0")).unwrap_err();
+    assert_eq!(s, houle_status::HOULE_ERR_SCENE);
+    assert!(m.contains("numerics.dx = -1"), "{m}");
+    unsafe {
+        let mut sim = ptr::null_mut();
+        let path = c"/nonexistent/scene.toml";
+        assert_eq!(
+            houle_create(path.as_ptr(), &mut sim),
+            houle_status::HOULE_ERR_IO
+        );
+        assert!(sim.is_null());
+        assert!(message().contains("/nonexistent/scene.toml"));
+        assert_eq!(
+            houle_create(path.as_ptr(), ptr::null_mut()),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        assert_eq!(message(), "houle_create: out is NULL");
+        let mut t = -1.0;
+        assert_eq!(
+            houle_time(ptr::null(), &mut t),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        assert_eq!(t, -1.0);
+        houle_destroy(ptr::null_mut());
+
+        let sim = create(SCENE).unwrap();
+        let mut v = -1.0;
+        assert_eq!(
+            houle_probe(sim, c"p9".as_ptr(), &mut v),
+            houle_status::HOULE_ERR_NOT_FOUND
+        );
+        assert!(message().contains("`p9`") && message().contains("p1, front"));
+        let mut short = [7.0; 31];
+        assert_eq!(
+            houle_get_positions(sim, short.as_mut_ptr(), 31),
+            houle_status::HOULE_ERR_BUFFER_TOO_SHORT
+        );
+        assert!(short.iter().all(|x| *x == 7.0));
+        houle_destroy(sim);
+
+        let sim =
+            create(&SCENE.replace("dx = 0.05", "dx = 0.05\ndensity_drift_limit = 1e-12")).unwrap();
+        let mut dt = -1.0;
+        assert_eq!(houle_step(sim, &mut dt), houle_status::HOULE_ERR_UNSTABLE);
+        assert_eq!(houle_step(sim, &mut dt), houle_status::HOULE_ERR_UNSTABLE);
+        assert!(message().contains("failed earlier"), "{}", message());
+        assert_eq!(dt, -1.0);
+        houle_destroy(sim);
+    }
+}
+
+#[test]
+fn handles_and_messages_are_independent_across_threads() {
+    let workers: Vec<_> = (0..3)
+        .map(|k| {
+            std::thread::spawn(move || {
+                let sim = create(SCENE).unwrap();
+                unsafe {
+                    assert_eq!(
+                        houle_advance(sim, 0.001 * (k + 1) as f64),
+                        houle_status::HOULE_OK
+                    );
+                    let mut v = 0.0;
+                    let bad = CString::new(format!("nope{k}")).unwrap();
+                    assert_eq!(
+                        houle_probe(sim, bad.as_ptr(), &mut v),
+                        houle_status::HOULE_ERR_NOT_FOUND
+                    );
+                    // each thread sees its own last message
+                    assert!(message().contains(&format!("`nope{k}`")), "{}", message());
+                    houle_destroy(sim);
+                }
+            })
+        })
+        .collect();
+    for w in workers {
+        w.join().unwrap();
+    }
+}
