@@ -157,7 +157,8 @@ enable_testing()
 set(HOULE_SCENE "${CMAKE_CURRENT_SOURCE_DIR}/scenes/dam_break.toml")
 # The examples run the dam break to this time in the tests (the surge front moves from
 # 1.19 m to 1.9 m), sampled every 0.001 s like the runner, so both see the same steps.
-set(HOULE_TEST_END_TIME "0.3" CACHE STRING "End time (s) of the dam-break runs in ctest")
+# 0.7 s: past the first impact on the right wall (t ~ 0.61 s), so the p1 column is compared too
+set(HOULE_TEST_END_TIME "0.7" CACHE STRING "End time (s) of the dam-break runs in ctest")
 set(HOULE_VALGRIND_END_TIME "0.002" CACHE STRING "End time (s) of the runs under valgrind")
 set(_agree "${CMAKE_CURRENT_BINARY_DIR}/agreement")
 file(MAKE_DIRECTORY "${_agree}")

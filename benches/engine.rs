@@ -2,6 +2,7 @@
 //!
 //!   cargo bench --bench engine            # full: the seed's case to 2 s, a 100k-particle case
 //!   HOULE_BENCH_QUICK=1 cargo bench --bench engine   # short runs, for a smoke check
+//!   HOULE_BENCH_ONLY=inviscid cargo bench --bench engine   # only the cases whose name contains it
 //!
 //! For each case and thread count it prints particles, steps, wall time, particle-steps
 //! per second, pair interactions per second (a pair interaction is one neighbour j inside
@@ -55,6 +56,11 @@ enum Until {
 }
 
 fn case(name: &str, text: &str, until: &Until, threads: usize) {
+    if let Ok(only) = std::env::var("HOULE_BENCH_ONLY")
+        && !name.contains(&only)
+    {
+        return;
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -95,6 +101,17 @@ fn main() {
     let dam = std::fs::read_to_string(format!("{root}/scenes/dam_break.toml")).unwrap();
     // 100,000 particles: dx = 0.012 / sqrt(20) gives 447 x 223 = 99,681 fluid particles
     let big = dam.replace("dx = 0.012", "dx = 0.0026833");
+    // the seed's scheme alone: no viscosity, no diffusion, the seed's mirror ghost pressure
+    let seed = dam
+        .replace("viscosity = { artificial = 0.02 }", "viscosity = \"none\"")
+        .replace(
+            "density_diffusion = { delta = 0.1 }",
+            "density_diffusion = \"none\"",
+        )
+        .replace(
+            "ghost_pressure = \"hydrostatic\"",
+            "ghost_pressure = \"mirror\"",
+        );
     let dsph = dam
         .replace("kernel = \"gaussian\"", "kernel = \"wendland\"")
         .replace("h_over_dx = 1.33", "h_over_dx = 1.41")
@@ -136,15 +153,18 @@ fn main() {
         Until::Time(0.5)
     };
     for threads in [1, 2] {
+        case("dam_break.toml (as shipped)", &dam, &seed_until, threads);
+    }
+    for threads in [1, 2] {
         case(
-            "dam_break.toml (seed: gaussian rk2)",
-            &dam,
+            "dam_break inviscid seed scheme",
+            &seed,
             &seed_until,
             threads,
         );
     }
     for threads in [1, 2] {
-        case("dam_break 100k particles (seed)", &big, &big_until, threads);
+        case("dam_break 100k particles", &big, &big_until, threads);
     }
     for threads in [1, 2] {
         case(

@@ -7,6 +7,7 @@
 //! a particle visits 3^(D-1) contiguous ranges.
 
 use nalgebra::SVector;
+use rayon::prelude::*;
 
 pub type Vect<const D: usize> = SVector<f64, D>;
 
@@ -85,12 +86,24 @@ impl<const D: usize> Grid<D> {
     }
 
     /// Bins `n` points; `pos(i)` and `id(i)` give each point's position and global id.
-    pub fn build(&mut self, n: usize, pos: impl Fn(usize) -> Vect<D>, id: impl Fn(usize) -> u64) {
+    pub fn build(
+        &mut self,
+        n: usize,
+        pos: impl Fn(usize) -> Vect<D> + Sync,
+        id: impl Fn(usize) -> u64 + Sync,
+    ) {
         let nc = self.cell_count();
         let mut keys = std::mem::take(&mut self.keys);
         keys.clear();
         crate::terms::reserve_with_headroom(&mut keys, n);
-        keys.extend((0..n).map(|i| self.cell_of(&pos(i)) as u32));
+        keys.resize(n, 0);
+        {
+            let this = &*self;
+            keys.par_iter_mut()
+                .enumerate()
+                .with_min_len(4096)
+                .for_each(|(i, k)| *k = this.cell_of(&pos(i)) as u32);
+        }
         self.keys = keys;
         self.start.iter_mut().for_each(|s| *s = 0);
         for &k in &self.keys {
@@ -112,24 +125,39 @@ impl<const D: usize> Grid<D> {
             self.start[c] = self.start[c - 1];
         }
         self.start[0] = 0;
-        // canonical order inside each cell: by global id (insertion sort; nearly sorted input)
-        for c in 0..nc {
-            let (a, b) = (self.start[c] as usize, self.start[c + 1] as usize);
-            if b - a < 2 {
-                continue;
-            }
-            let cell = &mut self.order[a..b];
-            for m in 1..cell.len() {
-                let item = cell[m];
-                let key = id(item as usize);
-                let mut j = m;
-                while j > 0 && id(cell[j - 1] as usize) > key {
-                    cell[j] = cell[j - 1];
-                    j -= 1;
-                }
-                cell[j] = item;
-            }
+        // canonical order inside each cell: by global id (insertion sort; nearly sorted
+        // input), in parallel over blocks of cells
+        const BLOCK: usize = 256;
+        let start = &self.start;
+        let mut blocks: Vec<(usize, &mut [u32])> = Vec::with_capacity(nc.div_ceil(BLOCK));
+        let mut rest = &mut self.order[..];
+        for c0 in (0..nc).step_by(BLOCK) {
+            let c1 = (c0 + BLOCK).min(nc);
+            let len = (start[c1] - start[c0]) as usize;
+            let (head, tail) = std::mem::take(&mut rest).split_at_mut(len);
+            blocks.push((c0, head));
+            rest = tail;
         }
+        blocks.into_par_iter().for_each(|(c0, block)| {
+            let base = start[c0] as usize;
+            for c in c0..(c0 + BLOCK).min(nc) {
+                let (a, b) = (start[c] as usize - base, start[c + 1] as usize - base);
+                if b - a < 2 {
+                    continue;
+                }
+                let cell = &mut block[a..b];
+                for m in 1..cell.len() {
+                    let item = cell[m];
+                    let key = id(item as usize);
+                    let mut j = m;
+                    while j > 0 && id(cell[j - 1] as usize) > key {
+                        cell[j] = cell[j - 1];
+                        j -= 1;
+                    }
+                    cell[j] = item;
+                }
+            }
+        });
     }
 
     /// Input index of each sorted slot.
