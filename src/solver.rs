@@ -12,6 +12,10 @@ use crate::terms::{self, ForceFn, Neighborhood, PairParams, monaghan1992_viscosi
 use rayon::prelude::*;
 use std::cell::RefCell;
 
+/// Smallest piece of a per-particle loop given to one rayon task (the loops are cheap per
+/// particle; smaller pieces cost more in scheduling than they save).
+const MIN_LEN: usize = 1024;
+
 /// Struct-of-arrays particle state.
 #[derive(Debug, Clone, Default)]
 pub struct State<const D: usize> {
@@ -353,11 +357,13 @@ impl<const D: usize> Solver<D> {
             .s
             .v
             .par_iter()
+            .with_min_len(MIN_LEN)
             .map(|v| v.norm_squared())
             .reduce(|| 0.0, f64::max);
         let amax2 = self
             .acc
             .par_iter()
+            .with_min_len(MIN_LEN)
             .map(|a| a.norm_squared())
             .reduce(|| 0.0, f64::max);
         let vmax = self.exchange.max(vmax2.sqrt());
@@ -377,12 +383,15 @@ impl<const D: usize> Solver<D> {
         let rho0 = self.pp.eos.rho0;
         let lim = self.scene.numerics.density_drift_limit;
         let w = &self.w;
-        let bad = (0..w.len()).into_par_iter().find_first(|&i| {
-            let finite = w.rho[i].is_finite()
-                && w.x[i].iter().all(|c| c.is_finite())
-                && w.v[i].iter().all(|c| c.is_finite());
-            !finite || (w.rho[i] / rho0 - 1.0).abs() > lim
-        });
+        let bad = (0..w.len())
+            .into_par_iter()
+            .with_min_len(MIN_LEN)
+            .find_first(|&i| {
+                let finite = w.rho[i].is_finite()
+                    && w.x[i].iter().all(|c| c.is_finite())
+                    && w.v[i].iter().all(|c| c.is_finite());
+                !finite || (w.rho[i] / rho0 - 1.0).abs() > lim
+            });
         let local = if bad.is_some() { 1.0 } else { 0.0 };
         if self.exchange.max(local) == 0.0 {
             return Ok(());
@@ -518,6 +527,7 @@ impl<const D: usize> Solver<D> {
         let w = &mut self.w;
         (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
             .into_par_iter()
+            .with_min_len(MIN_LEN)
             .enumerate()
             .for_each(|(i, (x, v, r))| {
                 *x = s.x[i] + s.v[i] * c;
@@ -532,6 +542,7 @@ impl<const D: usize> Solver<D> {
         let w = &mut self.w;
         (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
             .into_par_iter()
+            .with_min_len(MIN_LEN)
             .enumerate()
             .for_each(|(i, (x, v, r))| {
                 let ve = *v;
@@ -560,6 +571,7 @@ impl<const D: usize> Solver<D> {
             let a = &mut self.accum;
             (a.x.par_iter_mut(), a.v.par_iter_mut(), a.rho.par_iter_mut())
                 .into_par_iter()
+                .with_min_len(MIN_LEN)
                 .enumerate()
                 .for_each(|(i, (x, v, r))| {
                     *x = s.v[i];
@@ -575,6 +587,7 @@ impl<const D: usize> Solver<D> {
                 let a = &mut self.accum;
                 (a.x.par_iter_mut(), a.v.par_iter_mut(), a.rho.par_iter_mut())
                     .into_par_iter()
+                    .with_min_len(MIN_LEN)
                     .enumerate()
                     .for_each(|(i, (x, v, r))| {
                         *x += w.v[i] * weight;
@@ -590,6 +603,7 @@ impl<const D: usize> Solver<D> {
         let w = &mut self.w;
         (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
             .into_par_iter()
+            .with_min_len(MIN_LEN)
             .enumerate()
             .for_each(|(i, (x, v, r))| {
                 let ve = *v;
@@ -608,6 +622,7 @@ impl<const D: usize> Solver<D> {
         let w = &mut self.w;
         (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
             .into_par_iter()
+            .with_min_len(MIN_LEN)
             .enumerate()
             .for_each(|(i, (x, v, r))| {
                 let v1 = s.v[i] + acc[i] * dt;
@@ -629,6 +644,7 @@ impl<const D: usize> Solver<D> {
         let w = &mut self.w;
         (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
             .into_par_iter()
+            .with_min_len(MIN_LEN)
             .enumerate()
             .for_each(|(i, (x, v, r))| {
                 *x = s.x[i] + s.v[i] * dt + acc[i] * (0.5 * dt * dt);

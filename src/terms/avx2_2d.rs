@@ -54,7 +54,10 @@ pub unsafe fn chunk<const VISC: bool, const DIFF: bool>(
     let vzero = _mm256_setzero_pd();
     let vh = _mm256_set1_pd(h);
     let veta2 = _mm256_set1_pd(0.01 * h * h);
+    // masks[k]: the first k lanes valid (k = 1..3 for a range's last, partial group)
     let lane_idx = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
+    let masks: [__m256d; LANES + 1] =
+        std::array::from_fn(|k| _mm256_cmp_pd::<_CMP_LT_OQ>(lane_idx, _mm256_set1_pd(k as f64)));
     let mut pairs = 0u64;
     for (k, (a_out, d_out)) in ac.iter_mut().zip(dr.iter_mut()).enumerate() {
         let i = first + k;
@@ -82,8 +85,7 @@ pub unsafe fn chunk<const VISC: bool, const DIFF: bool>(
                     let dy = _mm256_sub_pd(yi, _mm256_loadu_pd(py.add(j)));
                     let r2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
                     // lanes past the end of the range contribute nothing
-                    let rem = _mm256_set1_pd((b - j) as i64 as f64);
-                    let valid = _mm256_cmp_pd::<_CMP_LT_OQ>(lane_idx, rem);
+                    let valid = masks[(b - j).min(LANES)];
                     let inside = _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(r2, vs2), valid);
                     let m = _mm256_movemask_pd(inside);
                     if m == 0 {
