@@ -1,0 +1,138 @@
+//! The runner's command line and outputs, and instability reported as an error.
+
+use houle::{HouleError, Simulation};
+use std::process::Command;
+
+fn hydrostatic_with(extra_output: &str) -> String {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/hydrostatic.toml"
+    ))
+    .unwrap();
+    text.replace(
+        "probe_interval = 0.01",
+        &format!("probe_interval = 0.01\n{extra_output}"),
+    )
+}
+
+#[test]
+fn runner_writes_probes_and_vtk() {
+    let dir = std::env::temp_dir().join(format!("houle_runner_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("scene.toml");
+    std::fs::write(&scene, hydrostatic_with("vtk_interval = 0.02")).unwrap();
+    let out = dir.join("out");
+    let st = Command::new(env!("CARGO_BIN_EXE_houle"))
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--end-time",
+            "0.05",
+            "--quiet",
+        ])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let csv = std::fs::read_to_string(out.join("probes.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines[0], "time,p_bottom,eta");
+    // t = 0, 0.01, ..., 0.05
+    assert_eq!(lines.len(), 1 + 6, "{csv}");
+    let last: Vec<f64> = lines[6].split(',').map(|v| v.parse().unwrap()).collect();
+    assert!((last[0] - 0.05).abs() < 1e-12);
+    assert!(
+        (last[1] - 4905.0).abs() < 0.05 * 4905.0,
+        "bottom pressure {}",
+        last[1]
+    );
+    // snapshots at 0, 0.02, 0.04
+    for k in 0..3 {
+        let f = out.join(format!("particles_{k:06}.vtk"));
+        let text = std::fs::read_to_string(&f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        assert!(text.starts_with("# vtk DataFile Version 3.0"));
+        assert!(text.contains("POINTS 625 double"));
+        assert!(text.contains("SCALARS pressure double 1"));
+    }
+    assert!(!out.join("particles_000003.vtk").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn runner_rejects_bad_command_lines() {
+    let bin = env!("CARGO_BIN_EXE_houle");
+    for args in [
+        vec![],
+        vec!["walk"],
+        vec!["run", "scenes/dam_break.toml"],
+        vec!["run", "--out", "/tmp/x"],
+        vec![
+            "run",
+            "scenes/dam_break.toml",
+            "--out",
+            "/tmp/x",
+            "--threads",
+            "zero",
+        ],
+        vec!["run", "/nonexistent.toml", "--out", "/tmp/houle_never"],
+    ] {
+        let out = Command::new(bin)
+            .args(&args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .unwrap();
+        assert!(!out.status.success(), "{args:?} should fail");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.starts_with("houle: "), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn instability_is_an_error_and_keeps_the_last_good_state() {
+    // a drift limit far below what the first step produces
+    let text = hydrostatic_with("").replace("[numerics]", "[numerics]\ndensity_drift_limit = 1e-9");
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    let before = sim.positions();
+    let rho_before = sim.densities();
+    match sim.step() {
+        Err(HouleError::Unstable(m)) => {
+            assert!(
+                m.contains("step 1") && m.contains("t = 0.000000 s") && m.contains("particle"),
+                "{m}"
+            );
+            assert!(m.contains("density_drift_limit"), "{m}");
+        }
+        other => panic!("expected an instability, got {other:?}"),
+    }
+    assert_eq!(sim.time(), 0.0);
+    assert_eq!(sim.positions(), before);
+    assert_eq!(sim.densities(), rho_before);
+    assert!(sim.has_failed());
+    match sim.step() {
+        Err(HouleError::Unstable(m)) => assert!(m.contains("failed earlier"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+    assert!(matches!(sim.advance(1.0), Err(HouleError::Unstable(_))));
+    assert_eq!(sim.time(), 0.0);
+}
+
+#[test]
+fn advance_lands_exactly_and_rejects_the_past() {
+    let mut sim = Simulation::from_toml_str(&hydrostatic_with("")).unwrap();
+    sim.advance(0.0123).unwrap();
+    assert_eq!(sim.time(), 0.0123);
+    assert!(matches!(
+        sim.advance(0.01),
+        Err(HouleError::InvalidArgument(_))
+    ));
+    assert!(matches!(
+        sim.advance(f64::NAN),
+        Err(HouleError::InvalidArgument(_))
+    ));
+    assert!(matches!(
+        sim.step_limited(0.0),
+        Err(HouleError::InvalidArgument(_))
+    ));
+    assert_eq!(sim.time(), 0.0123);
+}
