@@ -28,6 +28,19 @@ impl<const D: usize> State<D> {
     fn len(&self) -> usize {
         self.x.len()
     }
+
+    /// Runs `f(i, x_i, u_i, rho_i)` on every particle, in parallel.
+    fn update(&mut self, f: impl Fn(usize, &mut Vect<D>, &mut Vect<D>, &mut f64) + Sync + Send) {
+        (
+            self.x.par_iter_mut(),
+            self.v.par_iter_mut(),
+            self.rho.par_iter_mut(),
+        )
+            .into_par_iter()
+            .with_min_len(MIN_LEN)
+            .enumerate()
+            .for_each(|(i, (x, v, r))| f(i, x, v, r));
+    }
 }
 
 /// Work counters.
@@ -525,31 +538,23 @@ impl<const D: usize> Solver<D> {
     fn stage_from_s(&mut self, c: f64) {
         let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
         let w = &mut self.w;
-        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
-            .into_par_iter()
-            .with_min_len(MIN_LEN)
-            .enumerate()
-            .for_each(|(i, (x, v, r))| {
-                *x = s.x[i] + s.v[i] * c;
-                *v = s.v[i] + acc[i] * c;
-                *r = s.rho[i] + drho[i] * c;
-            });
+        w.update(|i, x, v, r| {
+            *x = s.x[i] + s.v[i] * c;
+            *v = s.v[i] + acc[i] * c;
+            *r = s.rho[i] + drho[i] * c;
+        });
     }
 
     /// w = s + c * (w.v, acc, drho): derivatives evaluated at w, written in place.
     fn stage_in_place(&mut self, c: f64) {
         let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
         let w = &mut self.w;
-        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
-            .into_par_iter()
-            .with_min_len(MIN_LEN)
-            .enumerate()
-            .for_each(|(i, (x, v, r))| {
-                let ve = *v;
-                *x = s.x[i] + ve * c;
-                *v = s.v[i] + acc[i] * c;
-                *r = s.rho[i] + drho[i] * c;
-            });
+        w.update(|i, x, v, r| {
+            let ve = *v;
+            *x = s.x[i] + ve * c;
+            *v = s.v[i] + acc[i] * c;
+            *r = s.rho[i] + drho[i] * c;
+        });
     }
 
     /// The seed's scheme: midpoint Runge–Kutta of order 2.
@@ -569,15 +574,11 @@ impl<const D: usize> Solver<D> {
         {
             let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
             let a = &mut self.accum;
-            (a.x.par_iter_mut(), a.v.par_iter_mut(), a.rho.par_iter_mut())
-                .into_par_iter()
-                .with_min_len(MIN_LEN)
-                .enumerate()
-                .for_each(|(i, (x, v, r))| {
-                    *x = s.v[i];
-                    *v = acc[i];
-                    *r = drho[i];
-                });
+            a.update(|i, x, v, r| {
+                *x = s.v[i];
+                *v = acc[i];
+                *r = drho[i];
+            });
         }
         self.stage_from_s(0.5 * dt);
         for (weight, c) in [(2.0, 0.5 * dt), (2.0, dt)] {
@@ -585,15 +586,11 @@ impl<const D: usize> Solver<D> {
             {
                 let (w, acc, drho) = (&self.w, &self.acc, &self.drho);
                 let a = &mut self.accum;
-                (a.x.par_iter_mut(), a.v.par_iter_mut(), a.rho.par_iter_mut())
-                    .into_par_iter()
-                    .with_min_len(MIN_LEN)
-                    .enumerate()
-                    .for_each(|(i, (x, v, r))| {
-                        *x += w.v[i] * weight;
-                        *v += acc[i] * weight;
-                        *r += drho[i] * weight;
-                    });
+                a.update(|i, x, v, r| {
+                    *x += w.v[i] * weight;
+                    *v += acc[i] * weight;
+                    *r += drho[i] * weight;
+                });
             }
             self.stage_in_place(c);
         }
@@ -601,16 +598,12 @@ impl<const D: usize> Solver<D> {
         let c = dt / 6.0;
         let (s, acc, drho, a) = (&self.s, &self.acc, &self.drho, &self.accum);
         let w = &mut self.w;
-        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
-            .into_par_iter()
-            .with_min_len(MIN_LEN)
-            .enumerate()
-            .for_each(|(i, (x, v, r))| {
-                let ve = *v;
-                *x = s.x[i] + (a.x[i] + ve) * c;
-                *v = s.v[i] + (a.v[i] + acc[i]) * c;
-                *r = s.rho[i] + (a.rho[i] + drho[i]) * c;
-            });
+        w.update(|i, x, v, r| {
+            let ve = *v;
+            *x = s.x[i] + (a.x[i] + ve) * c;
+            *v = s.v[i] + (a.v[i] + acc[i]) * c;
+            *r = s.rho[i] + (a.rho[i] + drho[i]) * c;
+        });
         self.verlet_prev_valid = false;
     }
 
@@ -620,17 +613,13 @@ impl<const D: usize> Solver<D> {
         self.eval(true);
         let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
         let w = &mut self.w;
-        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
-            .into_par_iter()
-            .with_min_len(MIN_LEN)
-            .enumerate()
-            .for_each(|(i, (x, v, r))| {
-                let v1 = s.v[i] + acc[i] * dt;
-                *x = s.x[i] + (v1 + s.v[i]) * (0.5 * dt);
-                *v = v1;
-                let eps = -drho[i] / *r * dt;
-                *r = s.rho[i] * (2.0 - eps) / (2.0 + eps);
-            });
+        w.update(|i, x, v, r| {
+            let v1 = s.v[i] + acc[i] * dt;
+            *x = s.x[i] + (v1 + s.v[i]) * (0.5 * dt);
+            *v = v1;
+            let eps = -drho[i] / *r * dt;
+            *r = s.rho[i] * (2.0 - eps) / (2.0 + eps);
+        });
         self.verlet_prev_valid = false;
     }
 
@@ -642,20 +631,16 @@ impl<const D: usize> Solver<D> {
         let euler = !self.verlet_prev_valid || (self.stats.steps + 1).is_multiple_of(every);
         let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
         let w = &mut self.w;
-        (w.x.par_iter_mut(), w.v.par_iter_mut(), w.rho.par_iter_mut())
-            .into_par_iter()
-            .with_min_len(MIN_LEN)
-            .enumerate()
-            .for_each(|(i, (x, v, r))| {
-                *x = s.x[i] + s.v[i] * dt + acc[i] * (0.5 * dt * dt);
-                if euler {
-                    *v = s.v[i] + acc[i] * dt;
-                    *r = s.rho[i] + drho[i] * dt;
-                } else {
-                    *v += acc[i] * (2.0 * dt);
-                    *r += drho[i] * (2.0 * dt);
-                }
-            });
+        w.update(|i, x, v, r| {
+            *x = s.x[i] + s.v[i] * dt + acc[i] * (0.5 * dt * dt);
+            if euler {
+                *v = s.v[i] + acc[i] * dt;
+                *r = s.rho[i] + drho[i] * dt;
+            } else {
+                *v += acc[i] * (2.0 * dt);
+                *r += drho[i] * (2.0 * dt);
+            }
+        });
         self.verlet_prev_valid = true;
     }
 
