@@ -9,21 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-need=()
-command -v cmake >/dev/null 2>&1 || need+=(cmake)
-command -v gcc >/dev/null 2>&1 || need+=(gcc)
-command -v g++ >/dev/null 2>&1 || need+=(g++)
-command -v make >/dev/null 2>&1 || need+=(make)
-command -v gfortran >/dev/null 2>&1 || need+=(gfortran)
-command -v pkg-config >/dev/null 2>&1 || need+=(pkg-config)
-command -v valgrind >/dev/null 2>&1 || need+=(valgrind)
-if ((${#need[@]})); then
-    echo "test_embedding: installing ${need[*]}" >&2
-    sudo=()
-    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}"
-fi
+. scripts/ensure_tools.sh
+ensure_tools test_embedding cmake gcc g++ make gfortran pkg-config valgrind
 
 build=${HOULE_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
