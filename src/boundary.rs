@@ -109,6 +109,25 @@ impl<const D: usize> Walls<D> {
         (near, n)
     }
 
+    /// Calls f with the axis-0 coordinate of each ghost of x that is mirrored across a wall
+    /// normal to axis 0 (a corner ghost shares the axis-0 coordinate of one of them).
+    #[inline]
+    pub fn mirrored_x(&self, x: &Vect<D>, mut f: impl FnMut(f64)) {
+        for wall in &self.walls {
+            if wall.axis != 0 {
+                continue;
+            }
+            let d = if wall.max_side {
+                wall.pos - x[0]
+            } else {
+                x[0] - wall.pos
+            };
+            if d < self.support {
+                f(2.0 * wall.pos - x[0]);
+            }
+        }
+    }
+
     /// Number of ghosts of a particle at x: 2^n - 1 for n walls within one support.
     #[inline]
     pub fn ghost_count(&self, x: &Vect<D>) -> usize {

@@ -9,6 +9,8 @@ pub mod capi;
 pub mod eos;
 pub mod error;
 pub mod kernel;
+#[cfg(feature = "mpi")]
+pub mod mpi_comm;
 pub mod neighbors;
 pub mod parallel;
 pub mod probe;
@@ -21,4 +23,4 @@ pub mod vtk;
 pub use error::{HouleError, Result};
 pub use scene::Scene;
 pub use simulation::Simulation;
-pub use solver::{Solver, Stats};
+pub use solver::{ParallelStats, Solver, Stats};

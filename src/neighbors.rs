@@ -85,6 +85,19 @@ impl<const D: usize> Grid<D> {
         lin
     }
 
+    /// Index along axis k of the cell holding coordinate `v`, clamped as in `cell_of`.
+    #[inline(always)]
+    pub fn axis_cell(&self, k: usize, v: f64) -> usize {
+        let t = (v - self.origin[k]) * self.inv_cell;
+        let hi = (self.dims[k] - 2) as f64;
+        t.max(1.0).min(hi) as usize
+    }
+
+    /// Number of cells along axis k, padding included.
+    pub fn axis_len(&self, k: usize) -> usize {
+        self.dims[k]
+    }
+
     /// Bins `n` points; `pos(i)` and `id(i)` give each point's position and global id.
     pub fn build(
         &mut self,

@@ -39,10 +39,10 @@ pub fn pressure<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &V
 /// Free-surface height above `bottom` along the vertical axis (the last one) at the
 /// horizontal position of `point`: the highest point of the vertical line where the kernel
 /// sum reaches 1/2, scanned downwards in steps of dx/4 from the highest particle nearby.
-pub fn elevation<const D: usize>(
+pub fn elevation<'a, const D: usize>(
     nb: &Neighborhood<D>,
     kernel: &Kernel,
-    fluid_x: &[Vect<D>],
+    fluid_x: impl IntoIterator<Item = &'a Vect<D>>,
     point: &Vect<D>,
     bottom: f64,
     dx: f64,

@@ -24,6 +24,8 @@ pub struct Scene {
     pub probe: Vec<ProbeSpec>,
     #[serde(default)]
     pub output: Output,
+    #[serde(default)]
+    pub parallel: Parallel,
 }
 
 /// Properties of the liquid and of the weakly-compressible model.
@@ -231,6 +233,27 @@ pub struct Output {
     /// Seconds between VTK snapshots of the particles; absent means none.
     #[serde(default)]
     pub vtk_interval: Option<f64>,
+}
+
+/// The MPI decomposition (ignored by a serial simulation).
+#[derive(Debug, Clone, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Parallel {
+    /// Steps between slab rebalances (0: never; the slabs chosen at creation stay).
+    #[serde(default = "default_rebalance_interval")]
+    pub rebalance_interval: u32,
+}
+
+impl Default for Parallel {
+    fn default() -> Self {
+        Parallel {
+            rebalance_interval: default_rebalance_interval(),
+        }
+    }
+}
+
+fn default_rebalance_interval() -> u32 {
+    100
 }
 
 impl Default for Output {

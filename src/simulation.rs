@@ -3,7 +3,7 @@
 
 use crate::error::Result;
 use crate::scene::Scene;
-use crate::solver::{Solver, Stats};
+use crate::solver::{ParallelStats, Solver, Stats};
 use std::path::Path;
 
 /// A solver of either dimension.
@@ -37,6 +37,106 @@ impl Simulation {
     }
     pub fn from_toml_str(text: &str) -> Result<Simulation> {
         Simulation::new(Scene::from_toml_str(text)?)
+    }
+    /// Creates a simulation decomposed over the ranks of the communicator whose Fortran
+    /// handle is `fcomm` (collective; Cargo feature `mpi`). Every rank reads `path` itself;
+    /// if any rank cannot read or parse it, or the ranks read different scenes, every rank
+    /// gets an error.
+    #[cfg(feature = "mpi")]
+    pub fn from_file_mpi(path: impl AsRef<Path>, fcomm: i32) -> Result<Simulation> {
+        let path = path.as_ref();
+        Self::create_mpi(fcomm, || {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                crate::HouleError::Io(format!("cannot read scene {}: {e}", path.display()))
+            })?;
+            let scene = Scene::from_toml_str(&text)?;
+            Ok((text, scene))
+        })
+    }
+
+    /// As `from_file_mpi`, from the text of a scene.
+    #[cfg(feature = "mpi")]
+    pub fn from_toml_str_mpi(text: &str, fcomm: i32) -> Result<Simulation> {
+        Self::create_mpi(fcomm, || {
+            Ok((text.to_string(), Scene::from_toml_str(text)?))
+        })
+    }
+
+    /// As `from_file_mpi`, from a scene built by the host (collective; the scenes must be
+    /// equal on every rank).
+    #[cfg(feature = "mpi")]
+    pub fn from_scene_mpi(scene: Scene, fcomm: i32) -> Result<Simulation> {
+        Self::create_mpi(fcomm, || Ok((format!("{scene:?}"), scene)))
+    }
+
+    #[cfg(feature = "mpi")]
+    fn create_mpi(
+        fcomm: i32,
+        read: impl FnOnce() -> Result<(String, Scene)>,
+    ) -> Result<Simulation> {
+        use crate::HouleError;
+        use crate::parallel::Comm;
+        let comm = crate::mpi_comm::MpiComm::from_fortran(fcomm)?;
+        let local = read().and_then(|(text, scene)| {
+            scene.validate()?;
+            Ok((text, scene))
+        });
+        let (failed, hash) = match &local {
+            Ok((text, _)) => (0u64, fnv1a(text.as_bytes())),
+            Err(_) => (1, 0),
+        };
+        let all = comm.all_gather_u64(&[failed, hash]);
+        let p = comm.size();
+        let bad: Vec<String> = (0..p)
+            .filter(|&r| all[2 * r] != 0)
+            .map(|r| r.to_string())
+            .collect();
+        if !bad.is_empty() {
+            return Err(match local {
+                Err(e) => e,
+                Ok(_) => HouleError::Parallel(format!(
+                    "the scene could not be read or is invalid on rank(s) {} of {p} (each rank \
+                     reads the scene itself: it must exist and be the same on every rank)",
+                    bad.join(", ")
+                )),
+            });
+        }
+        let (_, scene) = local.expect("checked above");
+        if (0..p).any(|r| all[2 * r + 1] != hash) {
+            let differ: Vec<String> = (0..p)
+                .filter(|&r| all[2 * r + 1] != all[1])
+                .map(|r| r.to_string())
+                .collect();
+            return Err(HouleError::Parallel(format!(
+                "the ranks read different scenes: rank(s) {} differ from rank 0",
+                differ.join(", ")
+            )));
+        }
+        let comm: Box<dyn Comm + Send> = Box::new(comm);
+        Ok(match scene.dim {
+            3 => Simulation::D3(Solver::with_comm(scene, comm)?),
+            _ => Simulation::D2(Solver::with_comm(scene, comm)?),
+        })
+    }
+
+    /// This rank and the number of ranks ((0, 1) when serial).
+    pub fn rank(&self) -> (usize, usize) {
+        dispatch!(self, s => s.rank())
+    }
+    /// This rank's slab (x_lo, x_hi).
+    pub fn slab(&self) -> (f64, f64) {
+        dispatch!(self, s => s.slab())
+    }
+    /// All slab bounds, ranks + 1 values.
+    pub fn slab_bounds(&self) -> Vec<f64> {
+        dispatch!(self, s => s.slab_bounds().to_vec())
+    }
+    /// Imposes this rank's slab (collective); see `Solver::set_slab`.
+    pub fn set_slab(&mut self, x_lo: f64, x_hi: f64) -> Result<()> {
+        dispatch!(self, s => s.set_slab(x_lo, x_hi))
+    }
+    pub fn parallel_stats(&self) -> ParallelStats {
+        dispatch!(self, s => s.parallel_stats())
     }
     pub fn dim(&self) -> usize {
         match self {
@@ -105,4 +205,12 @@ impl Simulation {
     pub fn has_failed(&self) -> bool {
         dispatch!(self, s => s.failure().is_some())
     }
+}
+
+/// FNV-1a, 64 bits: a cheap fingerprint to check that every rank read the same scene.
+#[cfg(feature = "mpi")]
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0100_0000_01b3)
+    })
 }

@@ -5,12 +5,13 @@ use crate::eos::Tait;
 use crate::error::{HouleError, Result};
 use crate::kernel::{GradTable, Kernel};
 use crate::neighbors::{Grid, Vect};
-use crate::parallel::{Exchange, Halo, Serial};
+use crate::parallel::{Comm, Halo, Serial, Slabs, balanced_bounds};
 use crate::probe;
 use crate::scene::{DensityDiffusion, IntegratorKind, ProbeKind, Scene, Viscosity};
 use crate::terms::{self, ForceFn, Neighborhood, PairParams, monaghan1992_viscosity};
 use rayon::prelude::*;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
+use std::time::Instant;
 
 /// Smallest piece of a per-particle loop given to one rayon task (the loops are cheap per
 /// particle; smaller pieces cost more in scheduling than they save).
@@ -57,14 +58,41 @@ pub struct Stats {
     pub wall_reflections: u64,
 }
 
+/// Work and time of the slab decomposition on this rank (all zero in a serial run).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ParallelStats {
+    /// Halo refreshes (one per force evaluation, plus one per probe sample).
+    pub halo_refreshes: u64,
+    /// Halo particles received at the last refresh.
+    pub halo_particles: u64,
+    /// Bytes this rank sent to others (halos and migrations).
+    pub bytes_sent: u64,
+    /// Particles this rank handed to another rank (migration across slab boundaries).
+    pub migrated: u64,
+    /// Wall time in halo refreshes and migrations, waiting for the other ranks included (s).
+    pub exchange_seconds: f64,
+    /// Slab rebalances done.
+    pub rebalances: u64,
+    /// Wall time in rebalances, their migration included (s).
+    pub rebalance_seconds: f64,
+    /// max/mean of the particles per rank right after the last rebalance (or creation).
+    pub imbalance: f64,
+}
+
 /// A 2D or 3D solver built from a scene.
 pub struct Solver<const D: usize> {
     scene: Scene,
     kernel: Kernel,
     pp: PairParams<D>,
     walls: Walls<D>,
-    exchange: Box<dyn Exchange<D>>,
-    halo: Halo<D>,
+    comm: Box<dyn Comm + Send>,
+    /// Halo of the last refresh, and whether it belongs to the current state `s`.
+    halo: RefCell<Halo<D>>,
+    halo_of_s: Cell<bool>,
+    slabs: Slabs,
+    /// Slabs imposed by the host (houle_set_slab): no rebalancing.
+    host_slabs: bool,
+    pstats: Cell<ParallelStats>,
     /// Neighbour data of the last evaluation; probes rebuild it for the current state
     /// (interior mutability, so that reading probes takes `&self` and no second copy).
     nb: RefCell<Neighborhood<D>>,
@@ -96,11 +124,12 @@ fn lattice_counts(extent: f64, dx: f64) -> usize {
 impl<const D: usize> Solver<D> {
     /// Builds the particles and the step pipeline for `scene` (validated again here).
     pub fn new(scene: Scene) -> Result<Self> {
-        Self::with_exchange(scene, Box::new(Serial))
+        Self::with_comm(scene, Box::new(Serial))
     }
 
-    /// As `new`, with a given exchange layer (serial or MPI).
-    pub fn with_exchange(scene: Scene, exchange: Box<dyn Exchange<D>>) -> Result<Self> {
+    /// As `new`, decomposed over the ranks of `comm` (collective). Every rank builds the
+    /// same lattice, splits it into slabs of equal particle counts and keeps its own.
+    pub fn with_comm(scene: Scene, comm: Box<dyn Comm + Send>) -> Result<Self> {
         scene.validate()?;
         if scene.dim != D {
             return Err(HouleError::Scene(format!(
@@ -205,6 +234,39 @@ impl<const D: usize> Solver<D> {
         if n as u64 >= (1u64 << (64 - GHOST_BITS)) {
             return Err(HouleError::Scene(format!("{n} particles: too many")));
         }
+        // slabs of equal particle counts (every rank computes the same bounds)
+        let ranks = comm.size();
+        let mut bounds = vec![scene.tank.min[0]];
+        if ranks > 1 {
+            let mut xs: Vec<f64> = s.x.iter().map(|p| p[0]).collect();
+            xs.sort_unstable_by(f64::total_cmp);
+            let (lo, hi) = match (xs.first(), xs.last()) {
+                (Some(&a), Some(&b)) => (a, b),
+                _ => (scene.tank.min[0], scene.tank.max[0]),
+            };
+            bounds.extend(balanced_bounds(ranks, n as u64, lo, hi, |m| {
+                m.iter()
+                    .map(|&b| xs.partition_point(|&x| x < b) as u64)
+                    .collect()
+            }));
+        }
+        bounds.push(scene.tank.max[0]);
+        let slabs = Slabs { bounds };
+        let mut pstats = ParallelStats {
+            imbalance: 1.0,
+            ..Default::default()
+        };
+        if ranks > 1 {
+            let me = comm.rank();
+            let keep: Vec<bool> = s.x.iter().map(|p| slabs.owner(p[0]) == me).collect();
+            retain_by(&mut s.x, &keep);
+            retain_by(&mut s.v, &keep);
+            retain_by(&mut s.rho, &keep);
+            retain_by(&mut ids, &keep);
+            let counts = comm.all_gather_u64(&[s.x.len() as u64]);
+            pstats.imbalance = imbalance(&counts);
+        }
+        let n = s.len();
         let mut lo = [0.0; D];
         let mut hi = [0.0; D];
         for k in 0..D {
@@ -217,8 +279,12 @@ impl<const D: usize> Solver<D> {
             kernel,
             pp,
             walls,
-            exchange,
-            halo: Halo::default(),
+            comm,
+            halo: RefCell::new(Halo::default()),
+            halo_of_s: Cell::new(false),
+            slabs,
+            host_slabs: false,
+            pstats: Cell::new(pstats),
             nb: RefCell::new(Neighborhood::new(grid, viscous || delta > 0.0)),
             force,
             w: s.clone(),
@@ -337,8 +403,13 @@ impl<const D: usize> Solver<D> {
     /// One force evaluation at the current state (`work == false`) or the work state.
     fn eval(&mut self, work: bool) {
         let st = if work { &self.w } else { &self.s };
-        self.exchange
-            .refresh_halo(&st.x, &st.v, &st.rho, &self.ids, &mut self.halo);
+        if self.comm.size() > 1 {
+            if work || !self.halo_of_s.get() {
+                self.refresh_halo(st);
+            }
+            self.halo_of_s.set(!work);
+        }
+        let halo = self.halo.borrow();
         let mut nb = self.nb.borrow_mut();
         nb.build(
             &self.walls,
@@ -348,7 +419,7 @@ impl<const D: usize> Solver<D> {
             &st.v,
             &st.rho,
             &self.ids,
-            &self.halo,
+            &halo,
         );
         let pairs = (self.force)(
             &self.pp,
@@ -379,8 +450,9 @@ impl<const D: usize> Solver<D> {
             .with_min_len(MIN_LEN)
             .map(|a| a.norm_squared())
             .reduce(|| 0.0, f64::max);
-        let vmax = self.exchange.max(vmax2.sqrt());
-        let amax = self.exchange.max(amax2.sqrt());
+        let mut m = [vmax2.sqrt(), amax2.sqrt()];
+        self.comm.max_f64(&mut m);
+        let [vmax, amax] = m;
         let h = self.pp.h;
         let dt_cfl = self.scene.numerics.cfl * h / (self.pp.c0 + vmax);
         let dt_force = if amax > 0.0 {
@@ -406,7 +478,7 @@ impl<const D: usize> Solver<D> {
                 !finite || (w.rho[i] / rho0 - 1.0).abs() > lim
             });
         let local = if bad.is_some() { 1.0 } else { 0.0 };
-        if self.exchange.max(local) == 0.0 {
+        if self.comm.max(local) == 0.0 {
             return Ok(());
         }
         let msg = match bad {
@@ -504,6 +576,14 @@ impl<const D: usize> Solver<D> {
         self.time = t_new;
         self.last_dt = dt;
         self.stats.steps += 1;
+        if self.comm.size() > 1 {
+            self.halo_of_s.set(false);
+            self.migrate();
+            let every = self.scene.parallel.rebalance_interval as u64;
+            if every > 0 && !self.host_slabs && self.stats.steps.is_multiple_of(every) {
+                self.rebalance();
+            }
+        }
         Ok(dt)
     }
 
@@ -646,8 +726,14 @@ impl<const D: usize> Solver<D> {
 
     /// Values of the scene's probes at the current time, in scene order.
     pub fn probe_values(&self) -> Vec<f64> {
-        let mut nb = self.nb.borrow_mut();
+        let parallel = self.comm.size() > 1;
         let needs_nb = self.scene.probe.iter().any(|p| p.kind != ProbeKind::Front);
+        if parallel && needs_nb && !self.halo_of_s.get() {
+            self.refresh_halo(&self.s);
+            self.halo_of_s.set(true);
+        }
+        let halo = self.halo.borrow();
+        let mut nb = self.nb.borrow_mut();
         if needs_nb {
             nb.build(
                 &self.walls,
@@ -657,20 +743,29 @@ impl<const D: usize> Solver<D> {
                 &self.s.v,
                 &self.s.rho,
                 &self.ids,
-                &self.halo,
+                &halo,
             );
         }
         let up = D - 1;
-        self.scene
+        let me = self.comm.rank();
+        // on several ranks, the rank owning the probe's x computes a local value (its halo
+        // holds every cell around the probe); the others give -inf to the maximum below
+        let owned = |x0: f64| !parallel || self.slabs.owner(x0) == me;
+        let mut values: Vec<f64> = self
+            .scene
             .probe
             .iter()
             .map(|p| match p.kind {
                 ProbeKind::Pressure => {
                     let pos = p.position.as_ref().expect("validated");
                     let pt = Vect::<D>::from_fn(|k, _| pos[k]);
-                    probe::pressure(&nb, &self.kernel, &pt)
+                    if owned(pt[0]) {
+                        probe::pressure(&nb, &self.kernel, &pt)
+                    } else {
+                        f64::NEG_INFINITY
+                    }
                 }
-                ProbeKind::Front => self.exchange.max(probe::front(&self.s.x)),
+                ProbeKind::Front => probe::front(&self.s.x),
                 ProbeKind::Elevation => {
                     let mut pt = Vect::<D>::zeros();
                     if D == 2 {
@@ -681,21 +776,355 @@ impl<const D: usize> Solver<D> {
                             pt[k] = pos[k];
                         }
                     }
-                    probe::elevation(
-                        &nb,
-                        &self.kernel,
-                        &self.s.x,
-                        &pt,
-                        self.scene.tank.min[up],
-                        self.scene.numerics.dx,
-                    )
+                    if owned(pt[0]) {
+                        probe::elevation(
+                            &nb,
+                            &self.kernel,
+                            self.s.x.iter().chain(&halo.x),
+                            &pt,
+                            self.scene.tank.min[up],
+                            self.scene.numerics.dx,
+                        )
+                    } else {
+                        f64::NEG_INFINITY
+                    }
                 }
             })
-            .collect()
+            .collect();
+        if parallel {
+            self.comm.max_f64(&mut values);
+        }
+        values
+    }
+
+    /// This rank and the number of ranks.
+    pub fn rank(&self) -> (usize, usize) {
+        (self.comm.rank(), self.comm.size())
+    }
+
+    /// Work and time of the decomposition on this rank.
+    pub fn parallel_stats(&self) -> ParallelStats {
+        self.pstats.get()
+    }
+
+    /// This rank's slab (x_lo, x_hi) along axis 0. The first slab starts at the tank's
+    /// minimum and the last ends at its maximum unless the host set other bounds; particles
+    /// beyond the outer bounds belong to the outer slabs.
+    pub fn slab(&self) -> (f64, f64) {
+        self.slabs.slab(self.comm.rank())
+    }
+
+    /// All slab bounds (ranks + 1 values).
+    pub fn slab_bounds(&self) -> &[f64] {
+        &self.slabs.bounds
+    }
+
+    /// Imposes this rank's slab [x_lo, x_hi) (collective). The slabs, in rank order, must
+    /// tile the tank along axis 0: rank r's x_hi is rank r + 1's x_lo, x_lo < x_hi, the first
+    /// x_lo is at or below the tank's minimum and the last x_hi at or above its maximum.
+    /// Every rank checks the same gathered bounds, so every rank gets the same answer.
+    /// Afterwards the slabs stay as imposed (no rebalancing) and the particles move to their
+    /// new owners at once.
+    pub fn set_slab(&mut self, x_lo: f64, x_hi: f64) -> Result<()> {
+        let all = self.comm.all_gather_f64(&[x_lo, x_hi]);
+        let p = self.comm.size();
+        let (tmin, tmax) = (self.scene.tank.min[0], self.scene.tank.max[0]);
+        let list = || {
+            (0..p)
+                .map(|r| format!("rank {r}: [{}, {})", all[2 * r], all[2 * r + 1]))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let fail = |why: String| {
+            Err(HouleError::InvalidArgument(format!(
+                "slabs do not tile the tank [{tmin}, {tmax}] along x in rank order: {why} ({})",
+                list()
+            )))
+        };
+        for r in 0..p {
+            let (lo, hi) = (all[2 * r], all[2 * r + 1]);
+            if lo.is_nan() || hi.is_nan() {
+                return fail(format!("rank {r} gave NaN"));
+            }
+            if lo >= hi {
+                return fail(format!("rank {r} has x_lo = {lo} >= x_hi = {hi}"));
+            }
+            if r > 0 && lo != all[2 * r - 1] {
+                return fail(format!(
+                    "rank {r} starts at {lo} but rank {} ends at {}",
+                    r - 1,
+                    all[2 * r - 1]
+                ));
+            }
+        }
+        if all[0] > tmin {
+            return fail(format!(
+                "the first slab starts at {} > the tank's minimum {tmin}",
+                all[0]
+            ));
+        }
+        if all[2 * p - 1] < tmax {
+            return fail(format!(
+                "the last slab ends at {} < the tank's maximum {tmax}",
+                all[2 * p - 1]
+            ));
+        }
+        let mut bounds = vec![all[0]];
+        bounds.extend((0..p).map(|r| all[2 * r + 1]));
+        self.slabs = Slabs { bounds };
+        self.host_slabs = true;
+        if p > 1 {
+            self.halo_of_s.set(false);
+            self.migrate();
+            let counts = self.comm.all_gather_u64(&[self.s.len() as u64]);
+            let mut ps = self.pstats.get();
+            ps.imbalance = imbalance(&counts);
+            self.pstats.set(ps);
+        }
+        Ok(())
+    }
+
+    /// Fills the halo with every particle of the other ranks that this rank's particles can
+    /// see, as whole cells (collective). Rank r's core columns are the cell columns (along
+    /// axis 0) of its slab and of its particles; it receives every particle in the columns
+    /// next to or inside its core, and every particle whose mirror ghost falls there, so
+    /// that the 3^D cells around each of its particles hold exactly what they hold in a
+    /// serial run (the condition for sums bitwise equal to serial ones).
+    fn refresh_halo(&self, st: &State<D>) {
+        let t0 = Instant::now();
+        let me = self.comm.rank();
+        let p = self.comm.size();
+        let nb = self.nb.borrow();
+        let grid = &nb.grid;
+        let col = |v: f64| grid.axis_cell(0, v) as i64;
+        let walls = &self.walls;
+        let lo = if me == 0 {
+            f64::NEG_INFINITY
+        } else {
+            self.slabs.bounds[me]
+        };
+        let hi = if me + 1 == p {
+            f64::INFINITY
+        } else {
+            self.slabs.bounds[me + 1]
+        };
+        let (mut k_lo, mut k_hi) = (col(lo), col(hi));
+        let (mut e_lo, mut e_hi) = (i64::MAX, i64::MIN);
+        for x in &st.x {
+            let c = col(x[0]);
+            k_lo = k_lo.min(c);
+            k_hi = k_hi.max(c);
+            e_lo = e_lo.min(c);
+            e_hi = e_hi.max(c);
+            walls.mirrored_x(x, |g| {
+                let c = col(g);
+                e_lo = e_lo.min(c);
+                e_hi = e_hi.max(c);
+            });
+        }
+        let ext = self
+            .comm
+            .all_gather_u64(&[k_lo as u64, k_hi as u64, e_lo as u64, e_hi as u64]);
+        let ext = |q: usize, k: usize| ext[4 * q + k] as i64;
+        // columns rank q needs: its core and one column on each side
+        let need = |q: usize| (ext(q, 0) - 1, ext(q, 1) + 1);
+        let overlaps = |(a, b): (i64, i64), (c, d): (i64, i64)| a <= d && c <= b;
+        let mine = (e_lo, e_hi);
+        let mut sends: Vec<(usize, Vec<u64>)> = Vec::new();
+        let mut from: Vec<usize> = Vec::new();
+        let words = 2 * D + 2;
+        for q in (0..p).filter(|&q| q != me) {
+            let (a, b) = need(q);
+            if overlaps(mine, (a, b)) {
+                let mut buf = Vec::new();
+                for i in 0..st.x.len() {
+                    let x = &st.x[i];
+                    let c = col(x[0]);
+                    let mut wanted = c >= a && c <= b;
+                    if !wanted {
+                        walls.mirrored_x(x, |g| {
+                            let c = col(g);
+                            wanted |= c >= a && c <= b;
+                        });
+                    }
+                    if wanted {
+                        buf.push(self.ids[i]);
+                        buf.extend(x.iter().map(|c| c.to_bits()));
+                        buf.extend(st.v[i].iter().map(|c| c.to_bits()));
+                        buf.push(st.rho[i].to_bits());
+                    }
+                }
+                sends.push((q, buf));
+            }
+            if overlaps((ext(q, 2), ext(q, 3)), need(me)) {
+                from.push(q);
+            }
+        }
+        let received = self.comm.exchange(&sends, &from);
+        let mut halo = self.halo.borrow_mut();
+        halo.clear();
+        for msg in &received {
+            for w in msg.chunks_exact(words) {
+                halo.id.push(w[0]);
+                halo.x
+                    .push(Vect::<D>::from_fn(|k, _| f64::from_bits(w[1 + k])));
+                halo.v
+                    .push(Vect::<D>::from_fn(|k, _| f64::from_bits(w[1 + D + k])));
+                halo.rho.push(f64::from_bits(w[1 + 2 * D]));
+            }
+        }
+        let mut ps = self.pstats.get();
+        ps.halo_refreshes += 1;
+        ps.halo_particles = halo.len() as u64;
+        ps.bytes_sent += 8 * sends.iter().map(|(_, b)| b.len() as u64).sum::<u64>();
+        ps.exchange_seconds += t0.elapsed().as_secs_f64();
+        self.pstats.set(ps);
+    }
+
+    /// Hands every particle that left this rank's slab to its new owner (collective). With
+    /// the Verlet integrator the previous step's state travels too.
+    fn migrate(&mut self) {
+        let t0 = Instant::now();
+        let me = self.comm.rank();
+        let p = self.comm.size();
+        let n = self.s.len();
+        let owners: Vec<usize> = self.s.x.iter().map(|x| self.slabs.owner(x[0])).collect();
+        let carry_w = self.verlet_prev_valid;
+        let words = 2 * D + 2 + if carry_w { 2 * D + 1 } else { 0 };
+        let mut counts = vec![0u64; p];
+        for &o in &owners {
+            if o != me {
+                counts[o] += words as u64;
+            }
+        }
+        let incoming = self.comm.all_to_all_u64(&counts);
+        let mut bufs: Vec<Vec<u64>> = counts
+            .iter()
+            .map(|&c| Vec::with_capacity(c as usize))
+            .collect();
+        let mut leaving = 0u64;
+        for i in (0..n).filter(|&i| owners[i] != me) {
+            let b = &mut bufs[owners[i]];
+            b.push(self.ids[i]);
+            b.extend(self.s.x[i].iter().map(|c| c.to_bits()));
+            b.extend(self.s.v[i].iter().map(|c| c.to_bits()));
+            b.push(self.s.rho[i].to_bits());
+            if carry_w {
+                b.extend(self.w.x[i].iter().map(|c| c.to_bits()));
+                b.extend(self.w.v[i].iter().map(|c| c.to_bits()));
+                b.push(self.w.rho[i].to_bits());
+            }
+            leaving += 1;
+        }
+        let sends: Vec<(usize, Vec<u64>)> = bufs
+            .into_iter()
+            .enumerate()
+            .filter(|(_, b)| !b.is_empty())
+            .collect();
+        let from: Vec<usize> = (0..p).filter(|&q| incoming[q] > 0).collect();
+        let received = self.comm.exchange(&sends, &from);
+        let keep: Vec<bool> = owners.iter().map(|&o| o == me).collect();
+        if leaving > 0 {
+            retain_by(&mut self.s.x, &keep);
+            retain_by(&mut self.s.v, &keep);
+            retain_by(&mut self.s.rho, &keep);
+            retain_by(&mut self.ids, &keep);
+            if carry_w {
+                retain_by(&mut self.w.x, &keep);
+                retain_by(&mut self.w.v, &keep);
+                retain_by(&mut self.w.rho, &keep);
+            }
+        }
+        let vec_at = |w: &[u64], o: usize| Vect::<D>::from_fn(|k, _| f64::from_bits(w[o + k]));
+        for msg in &received {
+            for w in msg.chunks_exact(words) {
+                self.ids.push(w[0]);
+                self.s.x.push(vec_at(w, 1));
+                self.s.v.push(vec_at(w, 1 + D));
+                self.s.rho.push(f64::from_bits(w[1 + 2 * D]));
+                if carry_w {
+                    let o = 2 + 2 * D;
+                    self.w.x.push(vec_at(w, o));
+                    self.w.v.push(vec_at(w, o + D));
+                    self.w.rho.push(f64::from_bits(w[o + 2 * D]));
+                }
+            }
+        }
+        let n = self.s.len();
+        if !carry_w {
+            self.w.x.resize(n, Vect::<D>::zeros());
+            self.w.v.resize(n, Vect::<D>::zeros());
+            self.w.rho.resize(n, 0.0);
+        }
+        self.acc.resize(n, Vect::<D>::zeros());
+        self.drho.resize(n, 0.0);
+        let mut ps = self.pstats.get();
+        ps.migrated += leaving;
+        ps.bytes_sent += 8 * sends.iter().map(|(_, b)| b.len() as u64).sum::<u64>();
+        ps.exchange_seconds += t0.elapsed().as_secs_f64();
+        self.pstats.set(ps);
+    }
+
+    /// Moves the slab bounds so that every rank holds the same number of particles, to the
+    /// nearest particle (bisection on x with one reduction of counts per iteration), then
+    /// migrates (collective).
+    fn rebalance(&mut self) {
+        let t0 = Instant::now();
+        let p = self.comm.size();
+        let mut xs: Vec<f64> = self.s.x.iter().map(|x| x[0]).collect();
+        xs.sort_unstable_by(f64::total_cmp);
+        let mut total = [xs.len() as u64];
+        self.comm.sum_u64(&mut total);
+        let mut ext = [
+            -xs.first().copied().unwrap_or(f64::INFINITY),
+            xs.last().copied().unwrap_or(f64::NEG_INFINITY),
+        ];
+        self.comm.max_f64(&mut ext);
+        let comm = &self.comm;
+        let inner = balanced_bounds(p, total[0], -ext[0], ext[1], |m| {
+            let mut c: Vec<u64> = m
+                .iter()
+                .map(|&b| xs.partition_point(|&x| x < b) as u64)
+                .collect();
+            comm.sum_u64(&mut c);
+            c
+        });
+        self.slabs.bounds[1..p].copy_from_slice(&inner);
+        let before = self.pstats.get().exchange_seconds;
+        self.migrate();
+        let counts = self.comm.all_gather_u64(&[self.s.len() as u64]);
+        let mut ps = self.pstats.get();
+        ps.exchange_seconds = before;
+        ps.rebalances += 1;
+        ps.imbalance = imbalance(&counts);
+        ps.rebalance_seconds += t0.elapsed().as_secs_f64();
+        self.pstats.set(ps);
     }
 
     /// Index of the probe called `name`.
     pub fn probe_index(&self, name: &str) -> Option<usize> {
         self.scene.probe.iter().position(|p| p.name == name)
     }
+}
+
+/// Keeps the elements whose `keep` flag is set, in order.
+fn retain_by<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
+    let mut k = 0;
+    for i in 0..v.len() {
+        if keep[i] {
+            v[k] = v[i];
+            k += 1;
+        }
+    }
+    v.truncate(k);
+}
+
+/// max/mean of the particle counts per rank (1 when there are none).
+fn imbalance(counts: &[u64]) -> f64 {
+    let total: u64 = counts.iter().sum();
+    if total == 0 {
+        return 1.0;
+    }
+    let max = counts.iter().copied().max().unwrap_or(0) as f64;
+    max * counts.len() as f64 / total as f64
 }
