@@ -16,8 +16,10 @@
  * - thread safety: distinct handles are independent; one handle must not be used by two
  *   threads at once (it may move between threads). houle uses its own worker threads
  *   inside a call (HOULE_NUM_THREADS, else RAYON_NUM_THREADS, else all cores);
- * - "collective once MPI exists": with the MPI build (not yet available), every rank of the
- *   simulation's communicator must make that call, in the same order.
+ * - "collective": on a simulation made by houle_create_mpi*, every rank of its communicator
+ *   must make that call, in the same order, from the thread that initialised MPI (a rank
+ *   that skips it leaves the others waiting); on a serial simulation nothing is collective.
+ *   Arguments are checked on each rank: pass valid ones everywhere.
  */
 
 #ifndef HOULE_H
@@ -138,7 +140,7 @@ const char *houle_last_error_message(void);
  * Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (path not UTF-8),
  * HOULE_ERR_IO (unreadable file), HOULE_ERR_SCENE (malformed or impossible scene).
  * The first create sizes the thread pool from HOULE_NUM_THREADS (else
- * RAYON_NUM_THREADS, else all cores). Collective once MPI exists.
+ * RAYON_NUM_THREADS, else all cores). Not collective (serial); see houle_create_mpi.
  *
  * # Safety
  * `scene_path` is NULL or a NUL-terminated string; `out` is NULL or writable.
@@ -155,8 +157,71 @@ houle_status houle_create(const char *scene_path, houle_sim **out);
 houle_status houle_create_from_toml(const char *scene_toml, houle_sim **out);
 
 /**
+ * Creates a simulation decomposed into slabs along x over the ranks of an MPI
+ * communicator, from the scene file at `scene_path`, which every rank reads itself.
+ * `comm` is the communicator's Fortran handle: C hosts pass `MPI_Comm_c2f(c)`, Fortran
+ * hosts an integer communicator or `comm%MPI_VAL` (mpi_f08). Houle duplicates the
+ * communicator and never calls MPI_Init or MPI_Finalize; the host must have initialised
+ * MPI with MPI_Init_thread at MPI_THREAD_FUNNELED or higher (Houle runs its own threads
+ * in each rank, and only the calling thread talks to MPI). Slabs start with equal
+ * particle counts and are rebalanced every parallel.rebalance_interval steps.
+ * Results do not depend on the number of ranks: states and probes are bitwise those of
+ * a serial run.
+ * Errors, on every rank alike: HOULE_ERR_MPI (MPI not initialised or already finalised,
+ * thread level below MPI_THREAD_FUNNELED, comm is MPI_COMM_NULL or not a valid handle,
+ * the scene could not be read on some other rank, the ranks read different scenes, or a
+ * library built without the Cargo feature `mpi` / CMake HOULE_WITH_MPI); on the rank that
+ * failed to read it, HOULE_ERR_IO or HOULE_ERR_SCENE as for houle_create;
+ * HOULE_ERR_NULL_ARGUMENT; HOULE_ERR_INVALID_ARGUMENT (path not UTF-8).
+ * Collective over comm.
+ *
+ * # Safety
+ * `scene_path` is NULL or a NUL-terminated string; `out` is NULL or writable.
+ */
+houle_status houle_create_mpi(const char *scene_path, int32_t comm, houle_sim **out);
+
+/**
+ * Creates an MPI simulation from the text of a scene (`scene_toml`, the same on every
+ * rank). Everything else as for houle_create_mpi (no HOULE_ERR_IO). Collective over comm.
+ *
+ * # Safety
+ * `scene_toml` is NULL or a NUL-terminated string; `out` is NULL or writable.
+ */
+houle_status houle_create_mpi_from_toml(const char *scene_toml, int32_t comm, houle_sim **out);
+
+/**
+ * Imposes this rank's slab [x_lo, x_hi) along x, for hosts with their own decomposition.
+ * In rank order the slabs must tile the tank: rank r's x_hi equals rank r+1's x_lo,
+ * x_lo < x_hi, rank 0's x_lo is at or below the tank's minimum x and the last rank's x_hi
+ * at or above its maximum (particles beyond the outer bounds belong to the outer slabs).
+ * Particles move to their new owners at once; afterwards Houle keeps these bounds and
+ * does not rebalance. Results stay bitwise those of a serial run. On a serial simulation
+ * the one slab must cover the tank.
+ * Errors, on every rank alike (every rank checks all the bounds):
+ * HOULE_ERR_INVALID_ARGUMENT (the slabs do not tile the tank; the message lists them),
+ * HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_PANIC.
+ * Collective on an MPI simulation.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle not used by another thread.
+ */
+houle_status houle_set_slab(houle_sim *sim, double x_lo, double x_hi);
+
+/**
+ * Writes this rank's current slab bounds to `*x_lo` and `*x_hi` (m, along x): set by
+ * houle_set_slab, else chosen by Houle (they move at each rebalance). Rank 0's x_lo is
+ * the tank's minimum x and the last rank's x_hi its maximum unless the host set others.
+ * A serial simulation has one slab, the tank. Not collective.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `x_lo`, `x_hi` are NULL or writable.
+ */
+houle_status houle_get_slab(const houle_sim *sim, double *x_lo, double *x_hi);
+
+/**
  * Releases a simulation and everything it owns. NULL is a no-op. The handle must not be
- * used afterwards. Collective once MPI exists (destroy before MPI_Finalize).
+ * used afterwards. Collective on an MPI simulation (it frees the duplicated communicator:
+ * destroy before MPI_Finalize).
  *
  * # Safety
  * `sim` is NULL or a live handle from houle_create*, not used by any other thread, and
@@ -169,7 +234,7 @@ void houle_destroy(houle_sim *sim);
  * the step taken, in seconds, to `*dt_taken`.
  * Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_UNSTABLE (this step failed, or an earlier
  * one did: the state stays at the last good step), HOULE_ERR_PANIC.
- * Collective once MPI exists.
+ * Collective on an MPI simulation.
  *
  * # Safety
  * `sim` is NULL or a live handle not used by another thread; `dt_taken` is NULL or
@@ -181,7 +246,7 @@ houle_status houle_step(houle_sim *sim, double *dt_taken);
  * Takes one adaptive time step of at most `dt_max` seconds (> 0) and writes the step
  * taken, in seconds, to `*dt_taken`: lets a host cap the step, e.g. to meet its own
  * coupling times. Errors as for houle_step, plus HOULE_ERR_INVALID_ARGUMENT for
- * dt_max <= 0 or NaN. Collective once MPI exists.
+ * dt_max <= 0 or NaN. Collective on an MPI simulation.
  *
  * # Safety
  * As for houle_step.
@@ -194,7 +259,7 @@ houle_status houle_step_limited(houle_sim *sim, double dt_max, double *dt_taken)
  * Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (t_end not finite or
  * before the current time), HOULE_ERR_UNSTABLE (the state stays at the last good step,
  * between the current time and t_end: read houle_time), HOULE_ERR_PANIC.
- * Collective once MPI exists.
+ * Collective on an MPI simulation.
  *
  * # Safety
  * `sim` is NULL or a live handle not used by another thread.
@@ -252,7 +317,7 @@ houle_status houle_has_failed(const houle_sim *sim, int32_t *failed);
 houle_status houle_dim(const houle_sim *sim, int32_t *dim);
 
 /**
- * Writes the number of fluid particles to `*n` (this rank's, once MPI exists; ghost
+ * Writes the number of fluid particles to `*n` (this rank's, on an MPI simulation; ghost
  * particles are not counted). It can change from one step to the next once particles
  * migrate between ranks: size field buffers after the last step. Not collective.
  *
@@ -293,6 +358,17 @@ houle_status houle_get_velocities(const houle_sim *sim, double *uv, int64_t len)
  * `sim` is NULL or a live handle; `rho` is NULL or holds `len` writable doubles.
  */
 houle_status houle_get_densities(const houle_sim *sim, double *rho, int64_t len);
+
+/**
+ * Copies the fluid particles' global ids (0-based, in the order the scene's fluid boxes
+ * create them; the same particle has the same id on any rank and for any number of ranks)
+ * into the host-owned buffer `ids` of `len` integers, in the order of houle_get_positions.
+ * Needs len >= particle_count. Errors as for houle_get_positions. Not collective.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `ids` is NULL or holds `len` writable integers.
+ */
+houle_status houle_get_ids(const houle_sim *sim, int64_t *ids, int64_t len);
 
 /**
  * Copies the fluid particles' pressures (Pa, from the equation of state) into the
@@ -341,7 +417,9 @@ houle_status houle_probe_name(const houle_sim *sim, int32_t index, char *name, i
  * bottom. The probes are evaluated once per state (the first probe call after a step
  * evaluates all of them), so reading several probes costs one evaluation.
  * Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (not UTF-8),
- * HOULE_ERR_NOT_FOUND. Collective once MPI exists (probes reduce over ranks).
+ * HOULE_ERR_NOT_FOUND. Collective on an MPI simulation: the first probe call after a change of state
+ * computes every probe on the rank that owns it and reduces over ranks, so that every
+ * rank gets the same values.
  *
  * # Safety
  * `sim` is NULL or a live handle; `name` is NULL or NUL-terminated; `value` is NULL or
@@ -353,7 +431,7 @@ houle_status houle_probe(const houle_sim *sim, const char *name, double *value);
  * Writes the value of the probe at `index` (0-based, from houle_probe_index) at the
  * current time to `*value`; units as for houle_probe.
  * Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (index out of range).
- * Collective once MPI exists.
+ * Collective on an MPI simulation.
  *
  * # Safety
  * `sim` is NULL or a live handle; `value` is NULL or writable.
@@ -363,7 +441,7 @@ houle_status houle_probe_by_index(const houle_sim *sim, int32_t index, double *v
 /**
  * Copies the values of all probes at the current time, in scene order, into the
  * host-owned buffer `values` of `len` doubles; units as for houle_probe. Needs
- * len >= probe_count. Errors as for houle_get_positions. Collective once MPI exists.
+ * len >= probe_count. Errors as for houle_get_positions. Collective on an MPI simulation.
  *
  * # Safety
  * `sim` is NULL or a live handle; `values` is NULL or holds `len` writable doubles.

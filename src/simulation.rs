@@ -45,41 +45,50 @@ impl Simulation {
     #[cfg(feature = "mpi")]
     pub fn from_file_mpi(path: impl AsRef<Path>, fcomm: i32) -> Result<Simulation> {
         let path = path.as_ref();
-        Self::create_mpi(fcomm, || {
-            let text = std::fs::read_to_string(path).map_err(|e| {
+        let local = std::fs::read_to_string(path)
+            .map_err(|e| {
                 crate::HouleError::Io(format!("cannot read scene {}: {e}", path.display()))
-            })?;
-            let scene = Scene::from_toml_str(&text)?;
-            Ok((text, scene))
-        })
+            })
+            .and_then(|text| {
+                let scene = Scene::from_toml_str(&text)?;
+                Ok((text, scene))
+            });
+        Self::create_mpi(fcomm, local)
     }
 
     /// As `from_file_mpi`, from the text of a scene.
     #[cfg(feature = "mpi")]
     pub fn from_toml_str_mpi(text: &str, fcomm: i32) -> Result<Simulation> {
-        Self::create_mpi(fcomm, || {
-            Ok((text.to_string(), Scene::from_toml_str(text)?))
-        })
+        Self::create_mpi(
+            fcomm,
+            Scene::from_toml_str(text).map(|s| (text.to_string(), s)),
+        )
     }
 
     /// As `from_file_mpi`, from a scene built by the host (collective; the scenes must be
     /// equal on every rank).
     #[cfg(feature = "mpi")]
     pub fn from_scene_mpi(scene: Scene, fcomm: i32) -> Result<Simulation> {
-        Self::create_mpi(fcomm, || Ok((format!("{scene:?}"), scene)))
+        Self::create_mpi(
+            fcomm,
+            Ok::<_, crate::HouleError>((format!("{scene:?}"), scene)),
+        )
     }
 
+    /// The collective part of every MPI constructor: duplicates the communicator, then
+    /// agrees over the ranks on the outcome of each rank's own reading of the scene
+    /// (`local`, with the text it came from), so that every rank fails if one does.
     #[cfg(feature = "mpi")]
-    fn create_mpi(
+    pub fn create_mpi<E: From<crate::HouleError>>(
         fcomm: i32,
-        read: impl FnOnce() -> Result<(String, Scene)>,
-    ) -> Result<Simulation> {
+        local: std::result::Result<(String, Scene), E>,
+    ) -> std::result::Result<Simulation, E> {
         use crate::HouleError;
         use crate::parallel::Comm;
         let comm = crate::mpi_comm::MpiComm::from_fortran(fcomm)?;
-        let local = read().and_then(|(text, scene)| {
-            scene.validate()?;
-            Ok((text, scene))
+        let local = local.and_then(|(text, scene)| match scene.validate() {
+            Ok(()) => Ok((text, scene)),
+            Err(e) => Err(E::from(e)),
         });
         let (failed, hash) = match &local {
             Ok((text, _)) => (0u64, fnv1a(text.as_bytes())),
@@ -94,28 +103,30 @@ impl Simulation {
         if !bad.is_empty() {
             return Err(match local {
                 Err(e) => e,
-                Ok(_) => HouleError::Parallel(format!(
+                Ok(_) => E::from(HouleError::Parallel(format!(
                     "the scene could not be read or is invalid on rank(s) {} of {p} (each rank \
                      reads the scene itself: it must exist and be the same on every rank)",
                     bad.join(", ")
-                )),
+                ))),
             });
         }
-        let (_, scene) = local.expect("checked above");
+        let Ok((_, scene)) = local else {
+            unreachable!("a failed rank returned above")
+        };
         if (0..p).any(|r| all[2 * r + 1] != hash) {
             let differ: Vec<String> = (0..p)
                 .filter(|&r| all[2 * r + 1] != all[1])
                 .map(|r| r.to_string())
                 .collect();
-            return Err(HouleError::Parallel(format!(
+            return Err(E::from(HouleError::Parallel(format!(
                 "the ranks read different scenes: rank(s) {} differ from rank 0",
                 differ.join(", ")
-            )));
+            ))));
         }
         let comm: Box<dyn Comm + Send> = Box::new(comm);
         Ok(match scene.dim {
-            3 => Simulation::D3(Solver::with_comm(scene, comm)?),
-            _ => Simulation::D2(Solver::with_comm(scene, comm)?),
+            3 => Simulation::D3(Solver::with_comm(scene, comm).map_err(E::from)?),
+            _ => Simulation::D2(Solver::with_comm(scene, comm).map_err(E::from)?),
         })
     }
 
