@@ -2,11 +2,14 @@
 # Runs every test of the project: formatting and lint checks, the Rust tests (unit tests,
 # validation tests, determinism, C ABI, header) in release mode, then the embedding tests
 # through CMake/ctest (C and Fortran examples, valgrind, header checks, find_package
-# consumer). Installs the Debian packages it needs when a tool is missing.
+# consumer), then the MPI decomposition tests (tests/mpi.rs, under mpirun). Installs the Debian packages it needs when a tool is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
 cargo test --release
-bash scripts/test_embedding.sh
+bash scripts/test_embedding.sh   # also installs OpenMPI and libclang when missing
+# the MPI decomposition: lint with the feature on, then bitwise equality with serial runs
+cargo clippy --release --all-targets --features mpi -- -D warnings
+cargo test --release --features mpi --test mpi

@@ -1,0 +1,213 @@
+//! The decomposition does not change the results: a dam break on 1, 2 and 3 MPI ranks, with
+//! rebalancing, with host-imposed uneven slabs and with the Verlet integrator (whose previous
+//! state migrates too), gives bitwise the same particle states (a fingerprint of every
+//! particle's id, position, velocity and density after every step, and every particle's
+//! state at the end), the same time steps and the same probe series as the serial library,
+//! for the whole run. Load balance: right after every rebalance, max/mean particles per rank
+//! is at most 1.05.
+//!
+//! Needs the Cargo feature `mpi` and `mpirun` (OpenMPI); the MPI host is
+//! examples/mpi_check.rs, built here. Run: cargo test --release --features mpi --test mpi
+#![cfg(feature = "mpi")]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+
+/// Builds examples/mpi_check (release) and returns its path.
+fn mpi_check() -> PathBuf {
+    static BUILT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    BUILT
+        .get_or_init(|| {
+            let st = Command::new(env!("CARGO"))
+                .args([
+                    "build",
+                    "--release",
+                    "--features",
+                    "mpi",
+                    "--example",
+                    "mpi_check",
+                ])
+                .current_dir(ROOT)
+                .status()
+                .expect("cargo build");
+            assert!(st.success(), "building examples/mpi_check failed");
+            Path::new(ROOT).join("target/release/examples/mpi_check")
+        })
+        .clone()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = Path::new(ROOT).join("target/test-mpi");
+    std::fs::create_dir_all(&d).unwrap();
+    d.join(name)
+}
+
+/// The dam break of scenes/dam_break.toml with `dx` and the integrator changed.
+fn scene(name: &str, dx: &str, integrator: &str) -> PathBuf {
+    let text = std::fs::read_to_string(Path::new(ROOT).join("scenes/dam_break.toml")).unwrap();
+    let text: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("dx =") {
+                format!("dx = {dx}")
+            } else if l.starts_with("integrator =") {
+                format!("integrator = \"{integrator}\"")
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let p = tmp(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+struct Run {
+    log: String,
+    stderr: String,
+}
+
+/// Runs mpi_check serially (ranks = 0) or under mpirun with `ranks` ranks.
+fn run(ranks: usize, threads: usize, scene: &Path, out: &str, extra: &[&str]) -> Run {
+    let exe = mpi_check();
+    let out = tmp(out);
+    let mut cmd;
+    if ranks == 0 {
+        cmd = Command::new(&exe);
+        cmd.arg("--serial");
+    } else {
+        cmd = Command::new("mpirun");
+        cmd.args([
+            "-np",
+            &ranks.to_string(),
+            "--oversubscribe",
+            "--bind-to",
+            "none",
+        ])
+        .arg(&exe);
+    }
+    cmd.arg(scene)
+        .arg("--out")
+        .arg(&out)
+        .args(extra)
+        .env("RAYON_NUM_THREADS", threads.to_string())
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .env("OMPI_MCA_rmaps_base_oversubscribe", "1");
+    let o = cmd.output().expect("mpirun (install openmpi-bin)");
+    let stderr = String::from_utf8_lossy(&o.stderr).to_string();
+    assert!(o.status.success(), "{ranks} ranks failed:\n{stderr}");
+    Run {
+        log: std::fs::read_to_string(&out).unwrap(),
+        stderr,
+    }
+}
+
+/// First differing line between two runs, for the failure message.
+fn first_difference(a: &str, b: &str) -> String {
+    for (i, (x, y)) in a.lines().zip(b.lines()).enumerate() {
+        if x != y {
+            return format!("line {}:\n  serial: {x}\n  mpi:    {y}", i + 1);
+        }
+    }
+    format!(
+        "lengths differ: {} vs {} lines",
+        a.lines().count(),
+        b.lines().count()
+    )
+}
+
+fn worst_imbalance(stderr: &str) -> f64 {
+    let key = "worst max/mean after rebalance ";
+    let line = stderr
+        .lines()
+        .find(|l| l.contains(key))
+        .expect("summary line");
+    let v = &line[line.find(key).unwrap() + key.len()..];
+    v.trim().parse().unwrap()
+}
+
+fn assert_same(serial: &Run, mpi: &Run, what: &str) {
+    assert!(
+        serial.log == mpi.log,
+        "{what}: differs from the serial run at {}",
+        first_difference(&serial.log, &mpi.log)
+    );
+}
+
+/// The whole 2 s dam break at dx = 0.024 m (1250 particles, about 2400 steps).
+#[test]
+fn whole_dam_break_is_bitwise_serial_on_1_2_3_ranks() {
+    let sc = scene("coarse_rk2.toml", "0.024", "rk2");
+    let serial = run(0, 1, &sc, "coarse_serial.txt", &["--probe-every", "10"]);
+    let steps = serial.log.lines().filter(|l| !l.starts_with("p ")).count();
+    assert!(steps > 1000, "{steps} steps");
+    for (ranks, extra, what) in [
+        (1, vec![], "1 rank"),
+        (2, vec![], "2 ranks, rebalance every 100 steps (default)"),
+        (2, vec!["--rebalance", "0"], "2 ranks, no rebalancing"),
+        (
+            3,
+            vec!["--rebalance", "7"],
+            "3 ranks, rebalance every 7 steps",
+        ),
+        (
+            3,
+            vec!["--slabs", "0,0.5,0.53,3.2196"],
+            "3 ranks, host slabs [0, 0.5), [0.5, 0.53), [0.53, 3.2196]",
+        ),
+    ] {
+        let mut args = vec!["--probe-every", "10"];
+        args.extend(extra.iter());
+        let name = format!("coarse_{ranks}_{}.txt", what.len());
+        let m = run(ranks, 1, &sc, &name, &args);
+        assert_same(&serial, &m, what);
+        if what.contains("rebalance every") {
+            let worst = worst_imbalance(&m.stderr);
+            assert!(
+                worst <= 1.05,
+                "{what}: max/mean particles per rank {worst} > 1.05 after a rebalance"
+            );
+        }
+    }
+}
+
+/// Verlet keeps the previous step's state, which migrates with the particle.
+#[test]
+fn verlet_is_bitwise_serial_on_3_ranks_with_rebalancing() {
+    let sc = scene("coarse_verlet.toml", "0.024", "verlet");
+    let args = [
+        "--end-time",
+        "1.0",
+        "--probe-every",
+        "10",
+        "--rebalance",
+        "13",
+    ];
+    let serial = run(0, 1, &sc, "verlet_serial.txt", &args);
+    let m = run(3, 1, &sc, "verlet_3.txt", &args);
+    assert_same(&serial, &m, "Verlet, 3 ranks");
+    assert!(worst_imbalance(&m.stderr) <= 1.05);
+}
+
+/// The shipped scene (5000 particles) past the impact on the right wall, with rayon
+/// threads inside each rank.
+#[test]
+fn shipped_dam_break_is_bitwise_serial_on_2_ranks_of_2_threads() {
+    let sc = Path::new(ROOT).join("scenes/dam_break.toml");
+    let args = [
+        "--end-time",
+        "0.6",
+        "--probe-every",
+        "5",
+        "--rebalance",
+        "50",
+    ];
+    let serial = run(0, 2, &sc, "fine_serial.txt", &args);
+    let m = run(2, 2, &sc, "fine_2x2.txt", &args);
+    assert_same(&serial, &m, "dam_break.toml, 2 ranks x 2 threads");
+    assert!(worst_imbalance(&m.stderr) <= 1.05);
+}
