@@ -5,7 +5,10 @@
 //! every particle's state sorted by id. Two runs agree bit for bit iff the files are equal.
 //!
 //! mpi_check SCENE --out FILE [--serial] [--end-time T] [--rebalance N] [--slabs X1,X2,...]
-//!           [--probe-every N] [--timing]
+//!           [--probe-every N] [--timing] [--steps N]
+//!
+//! --timing skips the fingerprints and probes (for the benchmark, scripts/bench_mpi.sh);
+//! --steps stops after N steps.
 
 use houle::{Scene, Simulation};
 use mpi::collective::SystemOperation;
@@ -52,6 +55,7 @@ struct Args {
     slabs: Option<Vec<f64>>,
     probe_every: u64,
     timing: bool,
+    steps: Option<u64>,
 }
 
 fn parse() -> Args {
@@ -64,6 +68,7 @@ fn parse() -> Args {
         slabs: None,
         probe_every: 1,
         timing: false,
+        steps: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(s) = it.next() {
@@ -75,6 +80,7 @@ fn parse() -> Args {
             "--end-time" => a.end_time = Some(val().parse().expect("end time")),
             "--rebalance" => a.rebalance = Some(val().parse().expect("rebalance")),
             "--probe-every" => a.probe_every = val().parse().expect("probe-every"),
+            "--steps" => a.steps = Some(val().parse().expect("steps")),
             "--slabs" => {
                 a.slabs = Some(val().split(',').map(|v| v.parse().expect("slab")).collect())
             }
@@ -147,7 +153,7 @@ fn main() {
     let mut rebalances = 0;
     let mut worst_after_rebalance: f64 = 1.0;
     let mut step = 0u64;
-    while sim.time() < end {
+    while sim.time() < end && args.steps.is_none_or(|n| step < n) {
         let dt = sim.step_limited(end - sim.time()).expect("step");
         step += 1;
         if args.timing {
