@@ -8,8 +8,12 @@
 # Options:
 #   HOULE_WITH_FORTRAN  the Fortran module, example and tests (default: ON when a Fortran
 #                       compiler is found)
-#   HOULE_WITH_MPI      the MPI layer: not yet supported (default OFF)
-#   HOULE_CARGO_TARGET_DIR  cargo's target directory (default: <source>/target)
+#   HOULE_WITH_MPI      the MPI layer (default OFF): libhoule built with the Cargo feature
+#                       `mpi` (needs an MPI library, mpicc and libclang), the MPI examples
+#                       and their tests (ctest label `mpi`: ctest -L mpi)
+#   HOULE_CARGO_TARGET_DIR  cargo's target directory (default: <source>/target, and
+#                       <source>/target/mpi with HOULE_WITH_MPI, so that the two builds do
+#                       not overwrite each other's library)
 cmake_minimum_required(VERSION 3.16)
 
 # One version, in Cargo.toml's [package] table.
@@ -34,12 +38,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 include(CheckLanguage)
 
-option(HOULE_WITH_MPI "Build the MPI layer (not yet supported)" OFF)
-if(HOULE_WITH_MPI)
-  message(FATAL_ERROR
-    "HOULE_WITH_MPI=ON is not yet supported: houle has no MPI layer yet. "
-    "Configure with -DHOULE_WITH_MPI=OFF (the default).")
-endif()
+option(HOULE_WITH_MPI "Build the MPI layer (Cargo feature mpi), the MPI examples and tests" OFF)
 
 check_language(Fortran)
 if(CMAKE_Fortran_COMPILER)
@@ -52,13 +51,56 @@ if(HOULE_WITH_FORTRAN)
   enable_language(Fortran)
 endif()
 
+if(HOULE_WITH_MPI)
+  set(_houle_mpi_components C)
+  if(HOULE_WITH_FORTRAN)
+    list(APPEND _houle_mpi_components Fortran)
+  endif()
+  set(MPI_DETERMINE_LIBRARY_VERSION TRUE) # MPI_C_LIBRARY_VERSION_STRING, below
+  find_package(MPI REQUIRED COMPONENTS ${_houle_mpi_components})
+  if(HOULE_WITH_FORTRAN AND NOT MPI_Fortran_HAVE_F08_MODULE)
+    message(FATAL_ERROR "HOULE_WITH_MPI with Fortran: the MPI library has no mpi_f08 module "
+                        "for ${CMAKE_Fortran_COMPILER}; configure with -DHOULE_WITH_FORTRAN=OFF")
+  endif()
+  # Open MPI's mpiexec refuses more ranks than cores and binds each rank to a core (a
+  # rank would see one CPU); the tests run 3 ranks on any machine.
+  set(HOULE_MPIEXEC_FLAGS "auto" CACHE STRING
+      "Flags of mpiexec in the MPI tests (a ;-list); auto: --oversubscribe --bind-to none for Open MPI")
+  if(HOULE_MPIEXEC_FLAGS STREQUAL "auto")
+    if(MPI_C_LIBRARY_VERSION_STRING MATCHES "Open MPI")
+      set(_houle_mpiexec_flags --oversubscribe --bind-to none)
+    else()
+      set(_houle_mpiexec_flags "")
+    endif()
+  else()
+    set(_houle_mpiexec_flags ${HOULE_MPIEXEC_FLAGS})
+  endif()
+  set(HOULE_MPI_TEST_ENVIRONMENT
+      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;HOULE_NUM_THREADS=1"
+      CACHE STRING "Environment of the MPI tests (a ;-list of NAME=VALUE)")
+  string(REPLACE ";" " " _flags "${_houle_mpiexec_flags}")
+  message(STATUS "houle: MPI layer ON (${MPI_C_LIBRARY_VERSION_STRING}); tests run "
+                 "${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} N ${_flags}")
+endif()
+
 # ---- the Rust library, built by cargo ---------------------------------------------------
 find_program(HOULE_CARGO cargo HINTS "$ENV{CARGO_HOME}/bin" "$ENV{HOME}/.cargo/bin")
 if(NOT HOULE_CARGO)
   message(FATAL_ERROR "cargo not found: install Rust (https://rustup.rs) or set HOULE_CARGO")
 endif()
-set(HOULE_CARGO_TARGET_DIR "${CMAKE_CURRENT_SOURCE_DIR}/target" CACHE PATH
-    "cargo's target directory")
+if(HOULE_WITH_MPI)
+  set(_houle_target_dir "${CMAKE_CURRENT_SOURCE_DIR}/target/mpi")
+  set(_houle_cargo_features --features mpi)
+  # rsmpi finds MPI through this compiler wrapper: the MPI that CMake found
+  set(_houle_cargo_env "MPICC=${MPI_C_COMPILER}")
+  set(_houle_cargo_comment " --features mpi")
+else()
+  set(_houle_target_dir "${CMAKE_CURRENT_SOURCE_DIR}/target")
+  set(_houle_cargo_features "")
+  set(_houle_cargo_env "")
+  set(_houle_cargo_comment "")
+endif()
+set(HOULE_CARGO_TARGET_DIR "${_houle_target_dir}" CACHE PATH "cargo's target directory")
 set(HOULE_CARGO_FLAGS "" CACHE STRING "Extra flags for `cargo build` (a ;-list)")
 
 set(HOULE_SONAME "libhoule.so.${PROJECT_VERSION_MAJOR}")
@@ -72,8 +114,9 @@ set(_cargo_out "${HOULE_CARGO_TARGET_DIR}/release")
 # so nothing relinks needlessly. The build tree gets libhoule.so.X.Y.Z with its SONAME
 # link libhoule.so.X (which programs load) and the development link libhoule.so.
 add_custom_target(houle_cargo ALL
-  COMMAND ${CMAKE_COMMAND} -E env "CARGO_TARGET_DIR=${HOULE_CARGO_TARGET_DIR}"
-          "${HOULE_CARGO}" build --release --lib --bin houle ${HOULE_CARGO_FLAGS}
+  COMMAND ${CMAKE_COMMAND} -E env "CARGO_TARGET_DIR=${HOULE_CARGO_TARGET_DIR}" ${_houle_cargo_env}
+          "${HOULE_CARGO}" build --release --lib --bin houle ${_houle_cargo_features}
+          ${HOULE_CARGO_FLAGS}
   COMMAND ${CMAKE_COMMAND} -E make_directory "${HOULE_LIBRARY_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/bin"
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_cargo_out}/libhoule.so" "${HOULE_LIBRARY}"
   COMMAND ${CMAKE_COMMAND} -E create_symlink "${HOULE_LIBRARY_FILE}" "${HOULE_LIBRARY_DIR}/${HOULE_SONAME}"
@@ -81,7 +124,7 @@ add_custom_target(houle_cargo ALL
   COMMAND ${CMAKE_COMMAND} -E copy_if_different "${_cargo_out}/houle" "${HOULE_RUNNER}"
   WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
   BYPRODUCTS "${HOULE_LIBRARY}" "${HOULE_RUNNER}"
-  COMMENT "cargo build --release (libhoule.so and the runner)"
+  COMMENT "cargo build --release${_houle_cargo_comment} (libhoule.so and the runner)"
   USES_TERMINAL
   VERBATIM)
 
@@ -152,6 +195,17 @@ if(HOULE_WITH_FORTRAN)
   houle_fortran_program(test_error_stop_f tests/fortran/test_error_stop.f90)
 endif()
 
+if(HOULE_WITH_MPI)
+  houle_c_program(mpi_dam_break examples_c/mpi_dam_break.c)
+  houle_c_program(test_mpi_faults tests/c/test_mpi_faults.c)
+  target_link_libraries(mpi_dam_break PRIVATE MPI::MPI_C)
+  target_link_libraries(test_mpi_faults PRIVATE MPI::MPI_C)
+  if(HOULE_WITH_FORTRAN)
+    houle_fortran_program(mpi_dam_break_f examples_fortran/mpi_dam_break.f90)
+    target_link_libraries(mpi_dam_break_f PRIVATE MPI::MPI_Fortran)
+  endif()
+endif()
+
 # ---- tests -------------------------------------------------------------------------------
 enable_testing()
 set(HOULE_SCENE "${CMAKE_CURRENT_SOURCE_DIR}/scenes/dam_break.toml")
@@ -165,6 +219,7 @@ file(MAKE_DIRECTORY "${_agree}")
 
 add_test(NAME c_test_api COMMAND test_api "${HOULE_SCENE}")
 add_test(NAME c_test_errors COMMAND test_errors "${HOULE_SCENE}")
+set_tests_properties(c_test_api c_test_errors PROPERTIES LABELS api)
 add_test(NAME c_header_c99 COMMAND test_header_c99)
 add_test(NAME c_header_cxx COMMAND test_header_cxx)
 
@@ -196,6 +251,7 @@ endif()
 
 if(HOULE_WITH_FORTRAN)
   add_test(NAME fortran_test_api COMMAND test_api_f "${HOULE_SCENE}")
+  set_tests_properties(fortran_test_api PROPERTIES LABELS api)
   add_test(NAME fortran_error_stop COMMAND test_error_stop_f)
   set_tests_properties(fortran_error_stop PROPERTIES
     PASS_REGULAR_EXPRESSION "houle: HOULE_ERR_IO: houle_create: I/O error: cannot read scene file /nonexistent/scene.toml"
@@ -209,6 +265,56 @@ if(HOULE_WITH_FORTRAN)
     FIXTURES_REQUIRED "runner_csv;fortran_csv")
 endif()
 
+# The MPI hosts under mpiexec on 2 and 3 ranks, each compared bit for bit with the serial
+# runner; the MPI fault test; too low a thread level. Label `mpi` (ctest -L mpi pulls in
+# the runner_dam_break fixture too).
+if(HOULE_WITH_MPI)
+  set(_mpi_tests "")
+  set(_mpi_examples c:mpi_dam_break)
+  if(HOULE_WITH_FORTRAN)
+    list(APPEND _mpi_examples fortran:mpi_dam_break_f)
+  endif()
+  foreach(_ex IN LISTS _mpi_examples)
+    string(REPLACE ":" ";" _ex "${_ex}")
+    list(GET _ex 0 _lang)
+    list(GET _ex 1 _target)
+    foreach(_np 2 3)
+      set(_name mpi_${_lang}_dam_break_np${_np})
+      set(_csv "${_agree}/${_name}.csv")
+      add_test(NAME ${_name}
+        COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${_np} ${_houle_mpiexec_flags}
+                ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${_target}> ${MPIEXEC_POSTFLAGS}
+                "${HOULE_SCENE}" "${_csv}" 0.001 ${HOULE_TEST_END_TIME})
+      set_tests_properties(${_name} PROPERTIES FIXTURES_SETUP ${_name}_csv PROCESSORS ${_np})
+      add_test(NAME agreement_${_name}_runner
+        COMMAND compare_csv "${_agree}/rust/probes.csv" "${_csv}" 0)
+      set_tests_properties(agreement_${_name}_runner PROPERTIES
+        FIXTURES_REQUIRED "runner_csv;${_name}_csv")
+      list(APPEND _mpi_tests ${_name} agreement_${_name}_runner)
+    endforeach()
+  endforeach()
+  foreach(_np 2 3)
+    add_test(NAME mpi_c_faults_np${_np}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${_np} ${_houle_mpiexec_flags}
+              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_mpi_faults> ${MPIEXEC_POSTFLAGS}
+              "${HOULE_SCENE}" "${CMAKE_CURRENT_BINARY_DIR}/mpi_faults_np${_np}")
+    set_tests_properties(mpi_c_faults_np${_np} PROPERTIES PROCESSORS ${_np})
+    list(APPEND _mpi_tests mpi_c_faults_np${_np})
+  endforeach()
+  foreach(_level plain single)
+    add_test(NAME mpi_c_thread_level_${_level}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 1 ${_houle_mpiexec_flags}
+              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_mpi_faults> ${MPIEXEC_POSTFLAGS}
+              --thread-level=${_level} "${HOULE_SCENE}")
+    # 77: this MPI library gives more than MPI_THREAD_SINGLE, nothing to test
+    set_tests_properties(mpi_c_thread_level_${_level} PROPERTIES SKIP_RETURN_CODE 77)
+    list(APPEND _mpi_tests mpi_c_thread_level_${_level})
+  endforeach()
+  # a hung rank fails its test instead of blocking ctest
+  set_tests_properties(${_mpi_tests} PROPERTIES
+    LABELS mpi TIMEOUT 600 ENVIRONMENT "${HOULE_MPI_TEST_ENVIRONMENT}")
+endif()
+
 # A separate project finds the installed package and links against it.
 add_test(NAME cmake_consumer
   COMMAND "${CMAKE_COMMAND}"
@@ -216,10 +322,12 @@ add_test(NAME cmake_consumer
           "-DHOULE_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
           "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer"
           "-DWITH_FORTRAN=${HOULE_WITH_FORTRAN}"
+          "-DWITH_MPI=${HOULE_WITH_MPI}"
           "-DCMAKE_GENERATOR=${CMAKE_GENERATOR}"
           "-DC_COMPILER=${CMAKE_C_COMPILER}"
           "-DFortran_COMPILER=${CMAKE_Fortran_COMPILER}"
           -P "${CMAKE_CURRENT_SOURCE_DIR}/tests/cmake_consumer/run.cmake")
+set_tests_properties(cmake_consumer PROPERTIES LABELS consumer)
 
 # ---- install ---------------------------------------------------------------------------
 set(HOULE_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/houle")

@@ -5,7 +5,9 @@
 !>
 !> Conventions:
 !> - a simulation is a type(c_ptr) handle: create it with houle_create or
-!>   houle_create_from_toml, release it with houle_destroy (which nullifies it);
+!>   houle_create_from_toml (serial), or houle_create_mpi or houle_create_mpi_from_toml
+!>   (decomposed over the ranks of an MPI communicator), release it with houle_destroy
+!>   (which nullifies it);
 !> - every procedure that can fail takes an optional last argument `status` (default
 !>   integer). When present it receives HOULE_OK (0) or the failure's status, and the
 !>   caller reads houle_last_error_message(). When absent, a failure stops the program
@@ -13,14 +15,21 @@
 !> - outputs are changed only on success (they are intent(inout));
 !> - string arguments are character(len=*); trailing blanks are stripped;
 !> - probe indices are 1-BASED here (1 = the scene's first [[probe]]), unlike the C API;
-!> - kinds: particle counts and step counts are integer(c_int64_t); dimensions, probe
-!>   counts and probe indices are integer(c_int32_t); reals are real(c_double);
+!>   particle ids (houle_get_ids) are identifiers, not indices: 0-based, as in the C API;
+!> - kinds: particle counts, particle ids and step counts are integer(c_int64_t);
+!>   dimensions, probe counts and probe indices are integer(c_int32_t); reals are
+!>   real(c_double); MPI communicators are default integers (an integer communicator of
+!>   `use mpi`, or comm%MPI_VAL of `use mpi_f08`);
 !> - units are SI: s, m, m/s, kg/m^3, Pa;
 !> - field arrays (positions, velocities) can be rank 1, dim values per particle
 !>   interleaved, or rank 2 with shape (dim, n); the array must hold at least
 !>   dim * particle_count values (a larger one keeps its extra values);
-!> - "collective once MPI exists" (see houle.h): with the MPI build, every rank must make
-!>   that call, in the same order.
+!> - "collective" (see houle.h): on a simulation made by houle_create_mpi*, every rank of
+!>   its communicator must make that call, in the same order, from the thread that
+!>   initialised MPI (a rank that skips it leaves the others waiting); on a serial
+!>   simulation nothing is collective. Arguments are checked on each rank: pass valid ones
+!>   everywhere. On an MPI simulation, particle counts and fields are this rank's
+!>   particles; probe values are the same on every rank.
 module houle
     use, intrinsic :: iso_c_binding, only: c_ptr, c_null_ptr, c_char, c_null_char, &
         c_int32_t, c_int64_t, c_double, c_size_t, c_associated, c_f_pointer
@@ -45,12 +54,14 @@ module houle
         HOULE_ERR_SCENE, HOULE_ERR_IO, HOULE_ERR_UNSTABLE, HOULE_ERR_MPI, HOULE_ERR_PANIC, &
         HOULE_ERR_BUFFER_TOO_SHORT, HOULE_ERR_NOT_FOUND
     public :: houle_version, houle_status_name, houle_last_error_message
-    public :: houle_create, houle_create_from_toml, houle_destroy
+    public :: houle_create, houle_create_from_toml, houle_create_mpi, &
+        houle_create_mpi_from_toml, houle_destroy
+    public :: houle_set_slab, houle_get_slab
     public :: houle_step, houle_step_limited, houle_advance
     public :: houle_time, houle_dt, houle_end_time, houle_step_count, houle_has_failed
     public :: houle_dim, houle_particle_count
     public :: houle_get_positions, houle_get_velocities, houle_get_densities, &
-        houle_get_pressures
+        houle_get_ids, houle_get_pressures
     public :: houle_probe_count, houle_probe_index, houle_probe_name, houle_probe, &
         houle_probe_by_index, houle_get_probe_values
 
@@ -96,6 +107,38 @@ module houle
             type(c_ptr), intent(inout) :: out
             integer(c_int32_t) :: s
         end function c_houle_create_from_toml
+
+        function c_houle_create_mpi(scene_path, comm, out) &
+            bind(C, name="houle_create_mpi") result(s)
+            import :: c_ptr, c_char, c_int32_t
+            character(kind=c_char), intent(in) :: scene_path(*)
+            integer(c_int32_t), value :: comm
+            type(c_ptr), intent(inout) :: out
+            integer(c_int32_t) :: s
+        end function c_houle_create_mpi
+
+        function c_houle_create_mpi_from_toml(scene_toml, comm, out) &
+            bind(C, name="houle_create_mpi_from_toml") result(s)
+            import :: c_ptr, c_char, c_int32_t
+            character(kind=c_char), intent(in) :: scene_toml(*)
+            integer(c_int32_t), value :: comm
+            type(c_ptr), intent(inout) :: out
+            integer(c_int32_t) :: s
+        end function c_houle_create_mpi_from_toml
+
+        function c_houle_set_slab(sim, x_lo, x_hi) bind(C, name="houle_set_slab") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), value :: x_lo, x_hi
+            integer(c_int32_t) :: s
+        end function c_houle_set_slab
+
+        function c_houle_get_slab(sim, x_lo, x_hi) bind(C, name="houle_get_slab") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: x_lo, x_hi
+            integer(c_int32_t) :: s
+        end function c_houle_get_slab
 
         subroutine c_houle_destroy(sim) bind(C, name="houle_destroy")
             import :: c_ptr
@@ -198,6 +241,14 @@ module houle
             integer(c_int64_t), value :: len
             integer(c_int32_t) :: s
         end function c_houle_get_densities
+
+        function c_houle_get_ids(sim, ids, len) bind(C, name="houle_get_ids") result(s)
+            import :: c_ptr, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            integer(c_int64_t), intent(inout) :: ids(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_get_ids
 
         function c_houle_get_pressures(sim, p, len) bind(C, name="houle_get_pressures") result(s)
             import :: c_ptr, c_double, c_int64_t, c_int32_t
@@ -333,7 +384,8 @@ contains
     ! ---- life cycle -------------------------------------------------------------------------
 
     !> Creates a simulation from the scene file `scene_path` (TOML). On success `sim` is a
-    !> new handle, to be released with houle_destroy. Collective once MPI exists.
+    !> new handle, to be released with houle_destroy. Not collective (serial); see
+    !> houle_create_mpi.
     subroutine houle_create(scene_path, sim, status)
         character(len=*), intent(in) :: scene_path
         type(c_ptr), intent(inout) :: sim
@@ -342,7 +394,7 @@ contains
     end subroutine houle_create
 
     !> Creates a simulation from the text of a scene (lines separated by new_line('a')).
-    !> Collective once MPI exists.
+    !> Not collective (serial); see houle_create_mpi_from_toml.
     subroutine houle_create_from_toml(scene_toml, sim, status)
         character(len=*), intent(in) :: scene_toml
         type(c_ptr), intent(inout) :: sim
@@ -350,8 +402,36 @@ contains
         call finish(c_houle_create_from_toml(to_c(scene_toml), sim), status)
     end subroutine houle_create_from_toml
 
+    !> Creates a simulation decomposed into slabs along x over the ranks of the MPI
+    !> communicator `comm` (an integer communicator, or comm%MPI_VAL with mpi_f08), from
+    !> the scene file `scene_path`, which every rank reads itself. The host must have
+    !> initialised MPI with MPI_Init_thread at MPI_THREAD_FUNNELED or higher; houle
+    !> duplicates the communicator. Results are bitwise those of a serial run.
+    !> HOULE_ERR_MPI on every rank when MPI is not initialised, the thread level is too
+    !> low, comm is MPI_COMM_NULL, the scene could not be read on another rank (that rank
+    !> gets HOULE_ERR_IO or HOULE_ERR_SCENE), or the library was built without MPI.
+    !> Collective over comm.
+    subroutine houle_create_mpi(scene_path, comm, sim, status)
+        character(len=*), intent(in) :: scene_path
+        integer, intent(in) :: comm
+        type(c_ptr), intent(inout) :: sim
+        integer, intent(out), optional :: status
+        call finish(c_houle_create_mpi(to_c(scene_path), int(comm, c_int32_t), sim), status)
+    end subroutine houle_create_mpi
+
+    !> Creates an MPI simulation from the text of a scene (the same on every rank);
+    !> everything else as for houle_create_mpi. Collective over comm.
+    subroutine houle_create_mpi_from_toml(scene_toml, comm, sim, status)
+        character(len=*), intent(in) :: scene_toml
+        integer, intent(in) :: comm
+        type(c_ptr), intent(inout) :: sim
+        integer, intent(out), optional :: status
+        call finish(c_houle_create_mpi_from_toml(to_c(scene_toml), int(comm, c_int32_t), sim), &
+            status)
+    end subroutine houle_create_mpi_from_toml
+
     !> Releases a simulation and sets `sim` to c_null_ptr; a null handle is a no-op.
-    !> Collective once MPI exists (destroy before MPI_Finalize).
+    !> Collective on an MPI simulation (destroy before MPI_Finalize).
     subroutine houle_destroy(sim)
         type(c_ptr), intent(inout) :: sim
         call c_houle_destroy(sim)
@@ -360,7 +440,7 @@ contains
 
     ! ---- time stepping ----------------------------------------------------------------------
 
-    !> One adaptive step; `dt_taken` (s) receives the step taken. Collective once MPI exists.
+    !> One adaptive step; `dt_taken` (s) receives the step taken. Collective on an MPI simulation.
     subroutine houle_step(sim, dt_taken, status)
         type(c_ptr), intent(in) :: sim
         real(c_double), intent(inout), optional :: dt_taken
@@ -372,7 +452,7 @@ contains
         call finish(st, status)
     end subroutine houle_step
 
-    !> One adaptive step of at most `dt_max` (s, > 0). Collective once MPI exists.
+    !> One adaptive step of at most `dt_max` (s, > 0). Collective on an MPI simulation.
     subroutine houle_step_limited(sim, dt_max, dt_taken, status)
         type(c_ptr), intent(in) :: sim
         real(c_double), intent(in) :: dt_max
@@ -385,13 +465,38 @@ contains
         call finish(st, status)
     end subroutine houle_step_limited
 
-    !> Steps until the time `t_end` (s), landing on it exactly. Collective once MPI exists.
+    !> Steps until the time `t_end` (s), landing on it exactly. Collective on an MPI simulation.
     subroutine houle_advance(sim, t_end, status)
         type(c_ptr), intent(in) :: sim
         real(c_double), intent(in) :: t_end
         integer, intent(out), optional :: status
         call finish(c_houle_advance(sim, t_end), status)
     end subroutine houle_advance
+
+    ! ---- MPI decomposition ------------------------------------------------------------------
+
+    !> Imposes this rank's slab [x_lo, x_hi) along x (m). In rank order the slabs must tile
+    !> the tank: rank r's x_hi equals rank r+1's x_lo, x_lo < x_hi, rank 0's x_lo is at or
+    !> below the tank's minimum x and the last rank's x_hi at or above its maximum; else
+    !> HOULE_ERR_INVALID_ARGUMENT on every rank. Particles move to their new owners at
+    !> once; houle then keeps these bounds (no rebalancing). On a serial simulation the
+    !> one slab must cover the tank. Collective on an MPI simulation.
+    subroutine houle_set_slab(sim, x_lo, x_hi, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(in) :: x_lo, x_hi
+        integer, intent(out), optional :: status
+        call finish(c_houle_set_slab(sim, x_lo, x_hi), status)
+    end subroutine houle_set_slab
+
+    !> This rank's current slab bounds (m, along x): set by houle_set_slab, else chosen by
+    !> houle (they move at each rebalance). A serial simulation has one slab, the tank.
+    !> Not collective.
+    subroutine houle_get_slab(sim, x_lo, x_hi, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout) :: x_lo, x_hi
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_slab(sim, x_lo, x_hi), status)
+    end subroutine houle_get_slab
 
     ! ---- state ------------------------------------------------------------------------------
 
@@ -446,7 +551,8 @@ contains
         call finish(c_houle_dim(sim, dim), status)
     end subroutine houle_dim
 
-    !> The number of fluid particles (this rank's, once MPI exists).
+    !> The number of fluid particles (this rank's, on an MPI simulation; it can change
+    !> at each step as particles migrate).
     subroutine houle_particle_count(sim, n, status)
         type(c_ptr), intent(in) :: sim
         integer(c_int64_t), intent(inout) :: n
@@ -491,6 +597,16 @@ contains
         integer, intent(out), optional :: status
         call finish(c_houle_get_densities(sim, rho, size(rho, kind=c_int64_t)), status)
     end subroutine houle_get_densities
+
+    !> Global particle ids (0-based, the same particle has the same id on any rank and for
+    !> any number of ranks), one per particle in the order of the other fields; `ids` must
+    !> hold particle_count values. Not collective.
+    subroutine houle_get_ids(sim, ids, status)
+        type(c_ptr), intent(in) :: sim
+        integer(c_int64_t), intent(inout), contiguous :: ids(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_ids(sim, ids, size(ids, kind=c_int64_t)), status)
+    end subroutine houle_get_ids
 
     !> Pressures (Pa), one per particle; `p` must hold particle_count values.
     subroutine houle_get_pressures(sim, p, status)
@@ -555,7 +671,7 @@ contains
     end subroutine houle_probe_name
 
     !> The value of the probe called `name` at the current time (Pa for pressure probes,
-    !> m for front and elevation). Collective once MPI exists.
+    !> m for front and elevation). Collective on an MPI simulation.
     subroutine houle_probe(sim, name, value, status)
         type(c_ptr), intent(in) :: sim
         character(len=*), intent(in) :: name
@@ -565,7 +681,7 @@ contains
     end subroutine houle_probe
 
     !> The value of the probe at the 1-based `index` at the current time.
-    !> Collective once MPI exists.
+    !> Collective on an MPI simulation.
     subroutine houle_probe_by_index(sim, index, value, status)
         type(c_ptr), intent(in) :: sim
         integer(c_int32_t), intent(in) :: index
@@ -575,7 +691,7 @@ contains
     end subroutine houle_probe_by_index
 
     !> The values of all probes at the current time: values(i) is the probe of 1-based
-    !> index i; `values` must hold probe_count values. Collective once MPI exists.
+    !> index i; `values` must hold probe_count values. Collective on an MPI simulation.
     subroutine houle_get_probe_values(sim, values, status)
         type(c_ptr), intent(in) :: sim
         real(c_double), intent(inout), contiguous :: values(:)

@@ -1,11 +1,22 @@
 # Sourced by the scripts: `ensure_tools WHO TOOL...` installs, from Debian's packages, each
-# TOOL (its package has the same name) that is not on the PATH; as root, or through sudo.
+# TOOL that is not on the PATH; as root, or through sudo. A TOOL is installed by the package
+# of the same name, or written TOOL=PKG[,PKG...] to name the packages that bring it (and what
+# goes with it), e.g. mpicc=libopenmpi-dev,openmpi-bin,libclang-dev.
 ensure_tools() {
     local who=$1
     shift
-    local need=() t
-    for t in "$@"; do
-        command -v "$t" >/dev/null 2>&1 || need+=("$t")
+    local need=() spec tool pkgs p
+    for spec in "$@"; do
+        tool=${spec%%=*}
+        if [ "$tool" = "$spec" ]; then
+            pkgs=$tool
+        else
+            pkgs=${spec#*=}
+        fi
+        command -v "$tool" >/dev/null 2>&1 && continue
+        for p in ${pkgs//,/ }; do
+            [[ " ${need[*]} " == *" $p "* ]] || need+=("$p")
+        done
     done
     if ((${#need[@]})); then
         echo "$who: installing ${need[*]}" >&2

@@ -34,7 +34,7 @@ impl MpiComm {
     pub fn from_fortran(fcomm: i32) -> Result<MpiComm> {
         if !mpi::environment::is_initialized() {
             return Err(HouleError::Parallel(
-                "MPI is not initialised: the host must call MPI_Init_thread before houle_create_mpi"
+                "MPI is not initialised: the host must call MPI_Init_thread before creating an MPI simulation"
                     .into(),
             ));
         }
@@ -65,10 +65,14 @@ impl MpiComm {
                     .into(),
             ));
         }
-        // SAFETY: f2c maps any integer to a handle (MPI_COMM_NULL for an invalid one).
+        // SAFETY: f2c maps any integer to a handle: MPI_COMM_NULL for MPI_COMM_NULL's own
+        // handle, and (OpenMPI) a null pointer for one out of range.
         let raw = unsafe { ffi::RSMPI_Comm_f2c(fcomm as ffi::RSMPI_Fint) };
+        // SAFETY: an all-zero handle is a valid bit pattern for MPI_Comm (a pointer in
+        // OpenMPI, an integer in MPICH, where 0 is no communicator either).
+        let zero: ffi::MPI_Comm = unsafe { std::mem::zeroed() };
         // SAFETY: reading an extern constant.
-        if raw == unsafe { ffi::RSMPI_COMM_NULL } {
+        if raw == unsafe { ffi::RSMPI_COMM_NULL } || raw == zero {
             return Err(HouleError::Parallel(format!(
                 "comm = {fcomm}: the communicator is MPI_COMM_NULL (or not a valid Fortran handle)"
             )));

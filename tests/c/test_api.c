@@ -78,7 +78,9 @@ int main(int argc, char **argv)
     int64_t n = 0, steps = -1, i;
     int64_t in_column = 0, at_rest = 0, near_rho0 = 0, hydrostatic = 0;
     double t = -1, dt = -1, dt2 = -1, t_end = -1, p1, p1_i, front, front_i, *values;
-    double *xy, *uv, *rho, *p;
+    double *xy, *uv, *rho, *p, x_lo = -7, x_hi = -7;
+    int64_t *ids, distinct = 0;
+    char *seen;
     char name[16];
     size_t k;
 
@@ -152,6 +154,34 @@ int main(int argc, char **argv)
     TRUE(at_rest == n);
     TRUE(near_rho0 == n);
     TRUE(hydrostatic == n);
+
+    /* global ids: a permutation of 0 .. n-1 */
+    ids = (int64_t *)malloc(sizeof(int64_t) * (size_t)n);
+    seen = (char *)calloc((size_t)n, 1);
+    if (!ids || !seen) {
+        return 1;
+    }
+    OK(houle_get_ids(sim, ids, n));
+    for (i = 0; i < n; ++i) {
+        if (ids[i] >= 0 && ids[i] < n && !seen[ids[i]]) {
+            seen[ids[i]] = 1;
+            ++distinct;
+        }
+    }
+    TRUE(distinct == n);
+    free(seen);
+    free(ids);
+
+    /* slabs: a serial simulation has one slab, the tank [0, 3.2196] along x; a slab that
+     * covers the tank can be set (the bad ones are in test_errors.c) */
+    OK(houle_get_slab(sim, &x_lo, &x_hi));
+    TRUE(x_lo == 0.0 && x_hi == 3.2196);
+    OK(houle_set_slab(sim, -1.0, 10.0));
+    OK(houle_get_slab(sim, &x_lo, &x_hi));
+    TRUE(x_lo == -1.0 && x_hi == 10.0);
+    OK(houle_set_slab(sim, 0.0, 3.2196));
+    OK(houle_get_slab(sim, &x_lo, &x_hi));
+    TRUE(x_lo == 0.0 && x_hi == 3.2196);
 
     /* probes: by name, by index, all at once. The scene has p1 first, front and eta
      * among the others (scene order). */

@@ -87,10 +87,14 @@ int main(int argc, char **argv)
     houle_sim *const sentinel = (houle_sim *)&failures; /* never dereferenced */
     houle_sim *sim = sentinel;
     houle_sim *good = NULL;
-    double value = -1.0, dt = -1.0, t = -1.0;
+    double value = -1.0, dt = -1.0, t = -1.0, x_lo = -7.0, x_hi = -7.0;
     int32_t index = -7, failed = -1;
     int64_t n = -1;
     double buf[64];
+    int64_t ids[64];
+    int mpi_build;
+    houle_status null_want;
+    const char *no_mpi;
     char name[4];
     int i;
 
@@ -133,6 +137,31 @@ int main(int argc, char **argv)
     EXPECT(houle_create_from_toml(scene, &sim), HOULE_ERR_SCENE, "numerics.dx = -0.01");
     TRUE(sim == sentinel);
 
+    /* The MPI creates without MPI_Init: HOULE_ERR_MPI whether or not libhoule was built
+     * with MPI ("built without MPI", or "MPI is not initialised"). Which build this is,
+     * the message tells. */
+    EXPECT(houle_create_mpi(argv[1], 0, &sim), HOULE_ERR_MPI, "houle_create_mpi: ");
+    mpi_build = strstr(houle_last_error_message(), "built without MPI") == NULL;
+    no_mpi = mpi_build ? "MPI is not initialised" : "built without MPI";
+    printf("     (libhoule built %s MPI)\n", mpi_build ? "with" : "without");
+    EXPECT(houle_create_mpi(argv[1], 0, &sim), HOULE_ERR_MPI, no_mpi);
+    small_scene(scene, sizeof scene, "0.05", "0.1");
+    EXPECT(houle_create_mpi_from_toml(scene, 0, &sim), HOULE_ERR_MPI, no_mpi);
+    /* bad arguments: without the MPI feature they are checked first; with it, the MPI
+     * environment is checked first (see test_mpi_faults.c for them with MPI running) */
+    null_want = mpi_build ? HOULE_ERR_MPI : HOULE_ERR_NULL_ARGUMENT;
+    EXPECT(houle_create_mpi(NULL, 0, &sim), null_want,
+           mpi_build ? no_mpi : "scene_path is NULL");
+    EXPECT(houle_create_mpi(argv[1], 0, NULL), null_want, mpi_build ? no_mpi : "out is NULL");
+    EXPECT(houle_create_mpi_from_toml(NULL, 0, &sim), null_want,
+           mpi_build ? no_mpi : "scene_toml is NULL");
+    EXPECT(houle_create_mpi_from_toml(scene, 0, NULL), null_want,
+           mpi_build ? no_mpi : "out is NULL");
+    EXPECT(houle_create_mpi("/nonexistent/dir/scene.toml", 0, &sim),
+           mpi_build ? HOULE_ERR_MPI : HOULE_ERR_IO,
+           mpi_build ? no_mpi : "/nonexistent/dir/scene.toml");
+    TRUE(sim == sentinel);
+
     /* NULL handle, for every kind of call */
     EXPECT(houle_step(NULL, &dt), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_step_limited(NULL, 1e-3, &dt), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
@@ -154,8 +183,12 @@ int main(int argc, char **argv)
     EXPECT(houle_probe(NULL, "p1", &value), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_probe_by_index(NULL, 0, &value), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_get_probe_values(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
+    EXPECT(houle_get_ids(NULL, ids, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
+    EXPECT(houle_set_slab(NULL, 0.0, 1.0), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
+    EXPECT(houle_get_slab(NULL, &x_lo, &x_hi), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     houle_destroy(NULL); /* a no-op */
     TRUE(dt == -1.0 && t == -1.0 && n == -1 && index == -7 && failed == -1 && value == -1.0);
+    TRUE(x_lo == -7.0 && x_hi == -7.0);
 
     /* a good handle, then bad arguments on it */
     small_scene(scene, sizeof scene, "0.05", "0.1");
@@ -170,6 +203,27 @@ int main(int argc, char **argv)
     EXPECT(houle_get_positions(good, NULL, 64), HOULE_ERR_NULL_ARGUMENT, "xy is NULL");
     EXPECT(houle_probe(good, NULL, &value), HOULE_ERR_NULL_ARGUMENT, "name is NULL");
     EXPECT(houle_probe(good, "p1", NULL), HOULE_ERR_NULL_ARGUMENT, "value is NULL");
+    EXPECT(houle_get_slab(good, NULL, &x_hi), HOULE_ERR_NULL_ARGUMENT, "x_lo is NULL");
+    EXPECT(houle_get_slab(good, &x_lo, NULL), HOULE_ERR_NULL_ARGUMENT, "x_hi is NULL");
+    EXPECT(houle_get_ids(good, NULL, 64), HOULE_ERR_NULL_ARGUMENT, "ids is NULL");
+    TRUE(x_lo == -7.0 && x_hi == -7.0);
+
+    /* slabs of a serial simulation: the one slab must cover the tank [0, 1] along x; a
+     * failed houle_set_slab leaves the slab as it was */
+    EXPECT(houle_set_slab(good, 0.2, 1.0), HOULE_ERR_INVALID_ARGUMENT,
+           "the first slab starts at 0.2 > the tank's minimum 0");
+    EXPECT(houle_set_slab(good, 0.0, 0.9), HOULE_ERR_INVALID_ARGUMENT,
+           "the last slab ends at 0.9 < the tank's maximum 1");
+    EXPECT(houle_set_slab(good, 0.5, 0.5), HOULE_ERR_INVALID_ARGUMENT, "x_lo = 0.5 >= x_hi");
+    EXPECT(houle_set_slab(good, 1.0, 0.0), HOULE_ERR_INVALID_ARGUMENT, "do not tile the tank");
+    EXPECT(houle_set_slab(good, NAN, 1.0), HOULE_ERR_INVALID_ARGUMENT, "NaN");
+    EXPECT(houle_set_slab(good, 0.0, NAN), HOULE_ERR_INVALID_ARGUMENT, "NaN");
+    EXPECT(houle_get_slab(good, &x_lo, &x_hi), HOULE_OK, NULL);
+    TRUE(x_lo == 0.0 && x_hi == 1.0);
+    EXPECT(houle_set_slab(good, -0.5, 2.0), HOULE_OK, NULL);
+    EXPECT(houle_get_slab(good, &x_lo, &x_hi), HOULE_OK, NULL);
+    TRUE(x_lo == -0.5 && x_hi == 2.0);
+    EXPECT(houle_set_slab(good, 0.0, 1.0), HOULE_OK, NULL);
 
     /* unknown probe names and indices */
     EXPECT(houle_probe(good, "p9", &value), HOULE_ERR_NOT_FOUND, "no probe named `p9`");
@@ -194,6 +248,20 @@ int main(int argc, char **argv)
     EXPECT(houle_get_velocities(good, buf, 3), HOULE_ERR_BUFFER_TOO_SHORT, "32 are needed");
     EXPECT(houle_get_densities(good, buf, n - 1), HOULE_ERR_BUFFER_TOO_SHORT, "rho");
     EXPECT(houle_get_pressures(good, buf, 0), HOULE_ERR_BUFFER_TOO_SHORT, "p has room for 0");
+    for (i = 0; i < 64; ++i) {
+        ids[i] = -42;
+    }
+    EXPECT(houle_get_ids(good, ids, n - 1), HOULE_ERR_BUFFER_TOO_SHORT,
+           "ids has room for 15 values");
+    EXPECT(houle_get_ids(good, ids, -1), HOULE_ERR_INVALID_ARGUMENT, "len = -1");
+    for (i = 0; i < 64; ++i) {
+        TRUE(ids[i] == -42);
+    }
+    EXPECT(houle_get_ids(good, ids, n), HOULE_OK, NULL);
+    for (i = 0; i < n; ++i) {
+        TRUE(ids[i] >= 0 && ids[i] < n);
+    }
+    TRUE(ids[n] == -42);
     EXPECT(houle_get_probe_values(good, buf, 1), HOULE_ERR_BUFFER_TOO_SHORT, "values");
     EXPECT(houle_get_positions(good, buf, -5), HOULE_ERR_INVALID_ARGUMENT, "len = -5");
     EXPECT(houle_probe_name(good, 1, name, 4), HOULE_ERR_BUFFER_TOO_SHORT, "name has room");

@@ -3,7 +3,8 @@
 # find_package(houle CONFIG REQUIRED), and builds main.c once more with pkg-config.
 #
 #   cmake -DHOULE_BUILD_DIR=... -DHOULE_SOURCE_DIR=... -DWORK_DIR=... [-DWITH_FORTRAN=ON]
-#         [-DCMAKE_GENERATOR=...] [-DC_COMPILER=...] [-DFortran_COMPILER=...] -P run.cmake
+#         [-DWITH_MPI=ON|OFF] [-DCMAKE_GENERATOR=...] [-DC_COMPILER=...]
+#         [-DFortran_COMPILER=...] -P run.cmake
 foreach(v HOULE_BUILD_DIR HOULE_SOURCE_DIR WORK_DIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run.cmake needs -D${v}=...")
@@ -43,6 +44,9 @@ if(C_COMPILER)
 endif()
 if(WITH_FORTRAN)
   list(APPEND args -DCONSUMER_FORTRAN=ON "-DCMAKE_Fortran_COMPILER=${Fortran_COMPILER}")
+endif()
+if(DEFINED WITH_MPI)
+  list(APPEND args "-DCONSUMER_EXPECT_MPI=${WITH_MPI}")
 endif()
 message(STATUS "configuring the consumer")
 run("${CMAKE_COMMAND}" ${args})

@@ -15,11 +15,13 @@ program test_api
     character(len=4096) :: scene_path
     character(len=:), allocatable :: name
     character(len=1), parameter :: nl = new_line('a')
-    real(c_double) :: t, dt, dt2, t_end, value, p1, front, short(2)
+    real(c_double) :: t, dt, dt2, t_end, value, p1, front, short(2), x_lo, x_hi
     real(c_double), allocatable :: xy(:), xy2(:, :), uv(:), uv2(:, :), rho(:), p(:), values(:)
     integer(c_int32_t) :: dim, np, i_p1, i_front, i_eta, idx
-    integer(c_int64_t) :: n, steps
-    logical :: failed
+    integer(c_int64_t) :: n, steps, i, short_ids(3)
+    integer(c_int64_t), allocatable :: ids(:)
+    logical, allocatable :: seen(:)
+    logical :: failed, permutation
     integer :: st
 
     if (command_argument_count() /= 1) then
@@ -55,6 +57,15 @@ program test_api
     call houle_create_from_toml(small_scene('-0.05', '0.1'), bad, status=st)
     call expect(st, HOULE_ERR_SCENE, 'numerics.dx = -0.05', 'houle_create_from_toml, dx < 0')
     call check(.not. c_associated(bad), 'handle untouched after a failed create')
+
+    ! ---- create_mpi without MPI_Init: HOULE_ERR_MPI, whether or not libhoule was built with
+    ! MPI (without the feature: "built without MPI"; with it: "MPI is not initialised") ----
+    call houle_create_mpi(scene_path, 0, bad, status=st)
+    call expect(st, HOULE_ERR_MPI, 'houle_create_mpi: ', 'houle_create_mpi without MPI_Init')
+    call houle_create_mpi_from_toml(small_scene('0.05', '0.1'), 0, bad, status=st)
+    call expect(st, HOULE_ERR_MPI, 'houle_create_mpi_from_toml: ', &
+        'houle_create_mpi_from_toml without MPI_Init')
+    call check(.not. c_associated(bad), 'handle untouched after a failed create_mpi')
 
     ! ---- NULL handle: each call gives HOULE_ERR_NULL_ARGUMENT ----
     t = -1
@@ -119,6 +130,47 @@ program test_api
     call houle_get_pressures(sim, short, status=st)
     call expect(st, HOULE_ERR_BUFFER_TOO_SHORT, 'p has room', 'short pressures')
     call check(all(short == -42), 'short buffers untouched')
+
+    ! ---- ids: a permutation of 0 .. n-1 (0-based, as in C) ----
+    allocate (ids(n), seen(0:n - 1))
+    ids = -1
+    call houle_get_ids(sim, ids, status=st)
+    call check(st == HOULE_OK, 'houle_get_ids')
+    seen = .false.
+    permutation = all(ids >= 0 .and. ids < n)
+    if (permutation) then
+        do i = 1, n
+            if (seen(ids(i))) permutation = .false.
+            seen(ids(i)) = .true.
+        end do
+    end if
+    call check(permutation .and. all(seen), 'houle_get_ids gives a permutation of 0 .. n-1')
+    short_ids = -42
+    call houle_get_ids(sim, short_ids, status=st)
+    call expect(st, HOULE_ERR_BUFFER_TOO_SHORT, 'ids has room for 3', 'short ids')
+    call check(all(short_ids == -42), 'short ids untouched')
+
+    ! ---- slabs of a serial simulation: one slab, the tank [0, 3.2196] along x ----
+    x_lo = -7
+    x_hi = -7
+    call houle_get_slab(sim, x_lo, x_hi, status=st)
+    call check(st == HOULE_OK .and. x_lo == 0 .and. x_hi == 3.2196_c_double, &
+        'houle_get_slab of a serial simulation is the tank')
+    call houle_set_slab(sim, -1.0_c_double, 10.0_c_double, status=st)
+    call expect(st, HOULE_OK, '', 'houle_set_slab wider than the tank')
+    call houle_get_slab(sim, x_lo, x_hi)
+    call check(x_lo == -1 .and. x_hi == 10, 'houle_get_slab after houle_set_slab')
+    call houle_set_slab(sim, 0.5_c_double, 3.2196_c_double, status=st)
+    call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'do not tile the tank', &
+        'houle_set_slab not reaching the tank''s minimum')
+    call houle_set_slab(sim, 0.0_c_double, 3.0_c_double, status=st)
+    call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'the last slab ends at 3', &
+        'houle_set_slab not reaching the tank''s maximum')
+    call houle_get_slab(sim, x_lo, x_hi)
+    call check(x_lo == -1 .and. x_hi == 10, 'slab unchanged after a failed houle_set_slab')
+    call houle_set_slab(sim, 0.0_c_double, 3.2196_c_double) ! the tank itself, no status
+    call houle_get_slab(sim, x_lo, x_hi)
+    call check(x_lo == 0 .and. x_hi == 3.2196_c_double, 'houle_set_slab back to the tank')
 
     ! ---- probes (1-based indices; the scene has p1 first, then front and eta) ----
     call houle_probe_count(sim, np)
