@@ -156,18 +156,17 @@ fn main() {
     while sim.time() < end && args.steps.is_none_or(|n| step < n) {
         let dt = sim.step_limited(end - sim.time()).expect("step");
         step += 1;
-        if args.timing {
-            continue;
-        }
-        let fp = sum_u64(fingerprint(&sim));
-        let total = sum_u64(sim.particle_count() as u64);
-        let _ = write!(log, "{step} {:016x} {:016x} n={total}", dt.to_bits(), fp);
-        if step.is_multiple_of(args.probe_every) {
-            for v in sim.probe_values() {
-                let _ = write!(log, " {:016x}", v.to_bits());
+        if !args.timing {
+            let fp = sum_u64(fingerprint(&sim));
+            let total = sum_u64(sim.particle_count() as u64);
+            let _ = write!(log, "{step} {:016x} {:016x} n={total}", dt.to_bits(), fp);
+            if step.is_multiple_of(args.probe_every) {
+                for v in sim.probe_values() {
+                    let _ = write!(log, " {:016x}", v.to_bits());
+                }
             }
+            log.push('\n');
         }
-        log.push('\n');
         let ps = sim.parallel_stats();
         if ps.rebalances > rebalances {
             rebalances = ps.rebalances;
