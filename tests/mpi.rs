@@ -211,3 +211,64 @@ fn shipped_dam_break_is_bitwise_serial_on_2_ranks_of_2_threads() {
     assert_same(&serial, &m, "dam_break.toml, 2 ranks x 2 threads");
     assert!(worst_imbalance(&m.stderr) <= 1.05);
 }
+
+fn mpirun(ranks: usize) -> Command {
+    let mut cmd = Command::new("mpirun");
+    cmd.args([
+        "-np",
+        &ranks.to_string(),
+        "--oversubscribe",
+        "--bind-to",
+        "none",
+    ])
+    .env("RAYON_NUM_THREADS", "1")
+    .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    .env("OMPI_MCA_rmaps_base_oversubscribe", "1");
+    cmd
+}
+
+/// `mpirun -np 3 houle run SCENE --out DIR --mpi` writes the serial runner's probes.csv,
+/// byte for byte; a scene that cannot be read fails on every rank (no hang).
+#[test]
+fn runner_under_mpirun_writes_the_serial_probes() {
+    let houle = env!("CARGO_BIN_EXE_houle");
+    let sc = scene("runner_coarse.toml", "0.024", "rk2");
+    let (ser, par) = (tmp("runner_serial"), tmp("runner_mpi"));
+    let st = Command::new(houle)
+        .args(["run"])
+        .arg(&sc)
+        .arg("--out")
+        .arg(&ser)
+        .args(["--end-time", "0.6", "--quiet", "--threads", "1"])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let o = mpirun(3)
+        .arg(houle)
+        .arg("run")
+        .arg(&sc)
+        .arg("--out")
+        .arg(&par)
+        .args(["--end-time", "0.6", "--mpi"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("1250 particles on 3 ranks"), "{err}");
+    let a = std::fs::read_to_string(ser.join("probes.csv")).unwrap();
+    let b = std::fs::read_to_string(par.join("probes.csv")).unwrap();
+    assert_eq!(a.lines().count(), 602, "header + 601 rows");
+    assert!(a == b, "probes.csv differ at {}", first_difference(&a, &b));
+
+    let o = mpirun(2)
+        .arg(houle)
+        .args(["run", "/nonexistent/scene.toml", "--out"])
+        .arg(tmp("runner_missing"))
+        .arg("--mpi")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(err.contains("cannot read scene"), "{err}");
+}

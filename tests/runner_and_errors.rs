@@ -136,3 +136,23 @@ fn advance_lands_exactly_and_rejects_the_past() {
     ));
     assert_eq!(sim.time(), 0.0123);
 }
+
+/// Without the Cargo feature `mpi`, `--mpi` is a clear error.
+#[cfg(not(feature = "mpi"))]
+#[test]
+fn runner_without_mpi_refuses_the_mpi_flag() {
+    let out = Command::new(env!("CARGO_BIN_EXE_houle"))
+        .args([
+            "run",
+            "scenes/hydrostatic.toml",
+            "--out",
+            "/tmp/houle_never",
+            "--mpi",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("built without MPI"), "{err}");
+}

@@ -7,12 +7,16 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
 
-const USAGE: &str = "usage: houle run SCENE.toml --out DIR [--threads N] [--end-time T] [--quiet]
+const USAGE: &str =
+    "usage: houle run SCENE.toml --out DIR [--threads N] [--end-time T] [--quiet] [--mpi]
 
 Steps the scene to end_time (or T) and writes DIR/probes.csv: a header
 `time,<probe names in scene order>` and one row per output.probe_interval.
 When the scene sets output.vtk_interval, DIR/particles_NNNNNN.vtk snapshots are written too.
-Threads: --threads, else HOULE_NUM_THREADS, else RAYON_NUM_THREADS, else all cores.";
+Threads: --threads, else HOULE_NUM_THREADS, else RAYON_NUM_THREADS, else all cores.
+--mpi (a houle built with the Cargo feature mpi, started by mpirun): decomposes the scene
+over MPI_COMM_WORLD; rank 0 writes probes.csv (bitwise the serial file), each rank its
+particles to particles_NNNNNN_rankR.vtk.";
 
 struct Args {
     scene: PathBuf,
@@ -20,6 +24,7 @@ struct Args {
     threads: Option<usize>,
     end_time: Option<f64>,
     quiet: bool,
+    mpi: bool,
 }
 
 fn parse(args: &[String]) -> Result<Args, String> {
@@ -34,6 +39,7 @@ fn parse(args: &[String]) -> Result<Args, String> {
     let mut threads = None;
     let mut end_time = None;
     let mut quiet = false;
+    let mut mpi = false;
     while let Some(a) = it.next() {
         let mut value = |name: &str| {
             it.next()
@@ -61,6 +67,7 @@ fn parse(args: &[String]) -> Result<Args, String> {
                 );
             }
             "--quiet" => quiet = true,
+            "--mpi" => mpi = true,
             "-h" | "--help" => return Err(USAGE.into()),
             s if s.starts_with('-') => return Err(format!("unknown option `{s}`\n{USAGE}")),
             s => {
@@ -77,6 +84,7 @@ fn parse(args: &[String]) -> Result<Args, String> {
         threads,
         end_time,
         quiet,
+        mpi,
     })
 }
 
@@ -98,24 +106,56 @@ fn run(args: Args) -> Result<(), String> {
             .build_global()
             .map_err(|e| e.to_string())?;
     }
-    let mut sim = Simulation::from_file(&args.scene).map_err(|e| e.to_string())?;
+    // the host (MPI) outlives the simulation: it is declared first, so dropped last
+    let host = if args.mpi {
+        Some(host::Host::init()?)
+    } else {
+        None
+    };
+    let mut sim = match &host {
+        Some(h) => h.create(&args.scene)?,
+        None => Simulation::from_file(&args.scene).map_err(|e| e.to_string())?,
+    };
+    let (rank, ranks) = sim.rank();
+    let root = rank == 0;
+    // whether `ok` holds on every rank (a failure on one rank stops all of them together)
+    let all = |ok: bool| host.as_ref().map_or(ok, |h| h.all(ok));
+    let quiet = args.quiet || !root;
     let end = args.end_time.unwrap_or(sim.scene().end_time);
     let interval = sim.scene().output.probe_interval;
     let vtk = sim.scene().output.vtk_interval;
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| format!("cannot create {}: {e}", args.out.display()))?;
-    let csv_path = args.out.join("probes.csv");
-    let f = std::fs::File::create(&csv_path)
-        .map_err(|e| format!("cannot write {}: {e}", csv_path.display()))?;
-    let mut csv = std::io::BufWriter::new(f);
-    let io = |e: std::io::Error| format!("cannot write {}: {e}", csv_path.display());
-    write!(csv, "time").map_err(io)?;
-    for name in sim.probe_names() {
-        write!(csv, ",{name}").map_err(io)?;
+    let made = std::fs::create_dir_all(&args.out)
+        .map_err(|e| format!("cannot create {}: {e}", args.out.display()));
+    if !all(made.is_ok()) {
+        return Err(made
+            .err()
+            .unwrap_or_else(|| "another rank could not create the output directory".into()));
     }
-    writeln!(csv).map_err(io)?;
+    let csv_path = args.out.join("probes.csv");
+    let io = |e: std::io::Error| format!("cannot write {}: {e}", csv_path.display());
+    // only rank 0 writes the probes (every rank has the same values)
+    let mut csv: Option<std::io::BufWriter<std::fs::File>> = None;
+    let opened = if root {
+        std::fs::File::create(&csv_path).map_err(io).and_then(|f| {
+            let mut w = std::io::BufWriter::new(f);
+            write!(w, "time").map_err(io)?;
+            for name in sim.probe_names() {
+                write!(w, ",{name}").map_err(io)?;
+            }
+            writeln!(w).map_err(io)?;
+            csv = Some(w);
+            Ok(())
+        })
+    } else {
+        Ok(())
+    };
+    if !all(opened.is_ok()) {
+        return Err(opened
+            .err()
+            .unwrap_or_else(|| format!("rank 0 could not write {}", csv_path.display())));
+    }
 
-    let bar = if args.quiet {
+    let bar = if quiet {
         ProgressBar::hidden()
     } else {
         ProgressBar::new((end * 1000.0).ceil() as u64)
@@ -128,14 +168,18 @@ fn run(args: Args) -> Result<(), String> {
     let started = Instant::now();
     let mut k: u64 = 0;
     let mut next_vtk = 0;
-    let write_row =
-        |sim: &Simulation, csv: &mut std::io::BufWriter<std::fs::File>| -> Result<(), String> {
-            write!(csv, "{}", sim.time()).map_err(io)?;
-            for v in sim.probe_values() {
-                write!(csv, ",{v}").map_err(io)?;
-            }
-            writeln!(csv).map_err(io)
-        };
+    // probe_values is collective: every rank computes, rank 0 writes
+    let write_row = |sim: &Simulation,
+                     csv: &mut Option<std::io::BufWriter<std::fs::File>>|
+     -> Result<(), String> {
+        let values = sim.probe_values();
+        let Some(csv) = csv else { return Ok(()) };
+        write!(csv, "{}", sim.time()).map_err(io)?;
+        for v in values {
+            write!(csv, ",{v}").map_err(io)?;
+        }
+        writeln!(csv).map_err(io)
+    };
     let mut result = Ok(());
     loop {
         let t = k as f64 * interval;
@@ -146,12 +190,29 @@ fn run(args: Args) -> Result<(), String> {
             result = Err(e.to_string());
             break;
         }
-        write_row(&sim, &mut csv)?;
+        let wrote = write_row(&sim, &mut csv);
+        if !all(wrote.is_ok()) {
+            result = Err(wrote
+                .err()
+                .unwrap_or_else(|| format!("rank 0 could not write {}", csv_path.display())));
+            break;
+        }
         if let Some(dv) = vtk
             && t + 1e-12 >= next_vtk as f64 * dv
         {
-            let path = args.out.join(format!("particles_{next_vtk:06}.vtk"));
-            houle::vtk::write_particles(&sim, &path).map_err(|e| e.to_string())?;
+            let name = if ranks > 1 {
+                format!("particles_{next_vtk:06}_rank{rank}.vtk")
+            } else {
+                format!("particles_{next_vtk:06}.vtk")
+            };
+            let wrote =
+                houle::vtk::write_particles(&sim, &args.out.join(name)).map_err(|e| e.to_string());
+            if !all(wrote.is_ok()) {
+                result = Err(wrote
+                    .err()
+                    .unwrap_or_else(|| "another rank could not write its VTK file".into()));
+                break;
+            }
             next_vtk += 1;
         }
         let el = started.elapsed().as_secs_f64().max(1e-9);
@@ -163,23 +224,104 @@ fn run(args: Args) -> Result<(), String> {
         ));
         k += 1;
     }
-    csv.flush().map_err(io)?;
+    let flushed = csv.take().map_or(Ok(()), |mut w| w.flush().map_err(io));
+    if !all(flushed.is_ok()) && result.is_ok() {
+        result = Err(flushed
+            .err()
+            .unwrap_or_else(|| format!("rank 0 could not write {}", csv_path.display())));
+    }
     bar.finish_and_clear();
     let st = sim.stats();
     let el = started.elapsed().as_secs_f64();
-    if !args.quiet {
+    let sum = |v: u64| host.as_ref().map_or(v, |h| h.sum(v));
+    let (particles, reflections, pairs) = (
+        sum(sim.particle_count() as u64),
+        sum(st.wall_reflections),
+        sum(st.pair_interactions),
+    );
+    if !quiet {
         eprintln!(
-            "houle: {} particles, t = {:.4} s, {} steps, {} wall reflections, {:.1} s wall, {:.2e} pair interactions/s; wrote {}",
-            sim.particle_count(),
+            "houle: {particles} particles{}, t = {:.4} s, {} steps, {reflections} wall reflections, {el:.1} s wall, {:.2e} pair interactions/s; wrote {}",
+            if ranks > 1 {
+                format!(" on {ranks} ranks")
+            } else {
+                String::new()
+            },
             sim.time(),
             st.steps,
-            st.wall_reflections,
-            el,
-            st.pair_interactions as f64 / el.max(1e-9),
+            pairs as f64 / el.max(1e-9),
             csv_path.display()
         );
     }
+    drop(sim);
     result
+}
+
+/// The runner as an MPI host (`--mpi`).
+#[cfg(feature = "mpi")]
+mod host {
+    use houle::Simulation;
+    use mpi::collective::SystemOperation;
+    use mpi::traits::*;
+
+    pub struct Host {
+        world: mpi::topology::SimpleCommunicator,
+        _universe: mpi::environment::Universe,
+    }
+
+    impl Host {
+        pub fn init() -> Result<Host, String> {
+            let (universe, _) = mpi::initialize_with_threading(mpi::Threading::Funneled)
+                .ok_or("MPI was already initialised")?;
+            let world = universe.world();
+            Ok(Host {
+                world,
+                _universe: universe,
+            })
+        }
+        pub fn create(&self, scene: &std::path::Path) -> Result<Simulation, String> {
+            // SAFETY: the handle of a live communicator.
+            let fcomm = unsafe { mpi::ffi::RSMPI_Comm_c2f(self.world.as_raw()) };
+            Simulation::from_file_mpi(scene, fcomm as i32).map_err(|e| e.to_string())
+        }
+        pub fn all(&self, ok: bool) -> bool {
+            let mut out = 0i32;
+            self.world
+                .all_reduce_into(&(ok as i32), &mut out, SystemOperation::min());
+            out == 1
+        }
+        pub fn sum(&self, v: u64) -> u64 {
+            let mut out = 0u64;
+            self.world
+                .all_reduce_into(&v, &mut out, SystemOperation::sum());
+            out
+        }
+    }
+}
+
+#[cfg(not(feature = "mpi"))]
+mod host {
+    use houle::Simulation;
+
+    pub struct Host;
+
+    impl Host {
+        pub fn init() -> Result<Host, String> {
+            Err(
+                "--mpi: this houle was built without MPI (cargo build --release --features mpi)"
+                    .into(),
+            )
+        }
+        pub fn create(&self, _: &std::path::Path) -> Result<Simulation, String> {
+            unreachable!("init fails without MPI")
+        }
+        pub fn all(&self, ok: bool) -> bool {
+            ok
+        }
+        pub fn sum(&self, v: u64) -> u64 {
+            v
+        }
+    }
 }
 
 fn main() -> ExitCode {
