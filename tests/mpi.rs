@@ -272,3 +272,50 @@ fn runner_under_mpirun_writes_the_serial_probes() {
     assert!(!o.status.success());
     assert!(err.contains("cannot read scene"), "{err}");
 }
+
+/// 3D is the same code: a coarse 3D dam break (2000 particles, five slip walls, corner
+/// ghosts in 3D) on 3 ranks with rebalancing every 10 steps.
+#[test]
+fn dam_break_3d_is_bitwise_serial_on_3_ranks() {
+    let text = r#"
+dim = 3
+end_time = 0.04
+[fluid]
+gravity = [0.0, 0.0, -9.81]
+reference_depth = 0.3
+[numerics]
+dx = 0.03
+kernel = "gaussian"
+h_over_dx = 1.33
+integrator = "rk2"
+cfl = 0.2
+viscosity = { artificial = 0.02 }
+density_diffusion = { delta = 0.1 }
+ghost_pressure = "hydrostatic"
+[tank]
+min = [0.0, 0.0, 0.0]
+max = [1.6, 0.3, 0.9]
+walls = ["left", "right", "front", "back", "bottom"]
+[[fluid_box]]
+min = [0.0, 0.0, 0.0]
+max = [0.6, 0.3, 0.3]
+[[probe]]
+name = "p_wall"
+kind = "pressure"
+position = [0.0, 0.15, 0.05]
+[[probe]]
+name = "front"
+kind = "front"
+[[probe]]
+name = "eta"
+kind = "elevation"
+position = [0.3, 0.15]
+"#;
+    let sc = tmp("dam_break_3d.toml");
+    std::fs::write(&sc, text).unwrap();
+    let args = ["--rebalance", "10"];
+    let serial = run(0, 1, &sc, "3d_serial.txt", &args);
+    let m = run(3, 1, &sc, "3d_3.txt", &args);
+    assert_same(&serial, &m, "3D, 3 ranks");
+    assert!(worst_imbalance(&m.stderr) <= 1.05);
+}
