@@ -1075,6 +1075,10 @@ impl<const D: usize> Solver<D> {
         xs.sort_unstable_by(f64::total_cmp);
         let mut total = [xs.len() as u64];
         self.comm.sum_u64(&mut total);
+        if total[0] == 0 {
+            // no particles anywhere (the same answer on every rank): nothing to balance
+            return;
+        }
         let mut ext = [
             -xs.first().copied().unwrap_or(f64::INFINITY),
             xs.last().copied().unwrap_or(f64::NEG_INFINITY),
