@@ -74,29 +74,20 @@ struct Run {
 fn run(ranks: usize, threads: usize, scene: &Path, out: &str, extra: &[&str]) -> Run {
     let exe = mpi_check();
     let out = tmp(out);
-    let mut cmd;
-    if ranks == 0 {
-        cmd = Command::new(&exe);
-        cmd.arg("--serial");
+    let mut cmd = if ranks == 0 {
+        let mut c = Command::new(&exe);
+        c.arg("--serial");
+        c
     } else {
-        cmd = Command::new("mpirun");
-        cmd.args([
-            "-np",
-            &ranks.to_string(),
-            "--oversubscribe",
-            "--bind-to",
-            "none",
-        ])
-        .arg(&exe);
-    }
+        let mut c = mpirun(ranks);
+        c.arg(&exe);
+        c
+    };
     cmd.arg(scene)
         .arg("--out")
         .arg(&out)
         .args(extra)
-        .env("RAYON_NUM_THREADS", threads.to_string())
-        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-        .env("OMPI_MCA_rmaps_base_oversubscribe", "1");
+        .env("RAYON_NUM_THREADS", threads.to_string());
     let o = cmd.output().expect("mpirun (install openmpi-bin)");
     let stderr = String::from_utf8_lossy(&o.stderr).to_string();
     assert!(o.status.success(), "{ranks} ranks failed:\n{stderr}");
@@ -212,6 +203,8 @@ fn shipped_dam_break_is_bitwise_serial_on_2_ranks_of_2_threads() {
     assert!(worst_imbalance(&m.stderr) <= 1.05);
 }
 
+/// `mpirun -np RANKS` with what OpenMPI needs here (root, more ranks than cores, no
+/// binding) and one rayon thread per rank.
 fn mpirun(ranks: usize) -> Command {
     let mut cmd = Command::new("mpirun");
     cmd.args([
