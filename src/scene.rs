@@ -354,14 +354,20 @@ impl Scene {
 
     /// Reads, parses and validates a scene file.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scene> {
+        Scene::read_file(path).map(|(_, scene)| scene)
+    }
+
+    /// Reads and parses a scene file; returns its text too (MPI ranks compare it).
+    pub fn read_file(path: impl AsRef<Path>) -> Result<(String, Scene)> {
         let path = path.as_ref();
         let text = std::fs::read_to_string(path).map_err(|e| {
             HouleError::Io(format!("cannot read scene file {}: {e}", path.display()))
         })?;
-        Scene::from_toml_str(&text).map_err(|e| match e {
+        let scene = Scene::from_toml_str(&text).map_err(|e| match e {
             HouleError::Scene(m) => HouleError::Scene(format!("{}: {m}", path.display())),
             other => other,
-        })
+        })?;
+        Ok((text, scene))
     }
 
     /// Checks every value; the error names the key and the value.

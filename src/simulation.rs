@@ -44,15 +44,7 @@ impl Simulation {
     /// gets an error.
     #[cfg(feature = "mpi")]
     pub fn from_file_mpi(path: impl AsRef<Path>, fcomm: i32) -> Result<Simulation> {
-        let path = path.as_ref();
-        let local = std::fs::read_to_string(path)
-            .map_err(|e| {
-                crate::HouleError::Io(format!("cannot read scene {}: {e}", path.display()))
-            })
-            .and_then(|text| {
-                let scene = Scene::from_toml_str(&text)?;
-                Ok((text, scene))
-            });
+        let local = Scene::read_file(path);
         Self::create_mpi(fcomm, local)
     }
 

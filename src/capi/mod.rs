@@ -349,10 +349,7 @@ pub unsafe extern "C" fn houle_create_mpi(
             // SAFETY: the caller's contract.
             let path = unsafe { arg_str(scene_path, "scene_path") }?;
             out_ptr(out, "out")?;
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| crate::HouleError::Io(format!("cannot read scene {path}: {e}")))?;
-            let scene = crate::Scene::from_toml_str(&text)?;
-            Ok((text, scene))
+            Ok(crate::Scene::read_file(path)?)
         })();
         create_mpi_common(comm, local, out)
     })
