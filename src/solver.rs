@@ -930,34 +930,37 @@ impl<const D: usize> Solver<D> {
         let need = |q: usize| (ext(q, 0) - 1, ext(q, 1) + 1);
         let overlaps = |(a, b): (i64, i64), (c, d): (i64, i64)| a <= d && c <= b;
         let mine = (e_lo, e_hi);
-        let mut sends: Vec<(usize, Vec<u64>)> = Vec::new();
-        let mut from: Vec<usize> = Vec::new();
         let words = 2 * D + 2;
-        for q in (0..p).filter(|&q| q != me) {
-            let (a, b) = need(q);
-            if overlaps(mine, (a, b)) {
-                let mut buf = Vec::new();
-                for i in 0..st.x.len() {
-                    let x = &st.x[i];
-                    let c = col(x[0]);
-                    let mut wanted = c >= a && c <= b;
-                    if !wanted {
-                        walls.mirrored_x(x, |g| {
-                            let c = col(g);
-                            wanted |= c >= a && c <= b;
-                        });
+        let others = || (0..p).filter(move |&q| q != me);
+        let from: Vec<usize> = others()
+            .filter(|&q| overlaps((ext(q, 2), ext(q, 3)), need(me)))
+            .collect();
+        let mut sends: Vec<(usize, Vec<u64>)> = others()
+            .filter(|&q| overlaps(mine, need(q)))
+            .map(|q| (q, Vec::new()))
+            .collect();
+        if !sends.is_empty() {
+            // one pass: each particle's column and its mirror ghosts' columns (at most one
+            // per wall normal to x), tested against every receiver
+            for i in 0..st.x.len() {
+                let x = &st.x[i];
+                let mut cols = [col(x[0]); 3];
+                let mut nc = 1;
+                walls.mirrored_x(x, |g| {
+                    if nc < cols.len() {
+                        cols[nc] = col(g);
+                        nc += 1;
                     }
-                    if wanted {
+                });
+                for (q, buf) in sends.iter_mut() {
+                    let (a, b) = need(*q);
+                    if cols[..nc].iter().any(|&c| c >= a && c <= b) {
                         buf.push(self.ids[i]);
                         buf.extend(x.iter().map(|c| c.to_bits()));
                         buf.extend(st.v[i].iter().map(|c| c.to_bits()));
                         buf.push(st.rho[i].to_bits());
                     }
                 }
-                sends.push((q, buf));
-            }
-            if overlaps((ext(q, 2), ext(q, 3)), need(me)) {
-                from.push(q);
             }
         }
         let received = self.comm.exchange(&sends, &from);
