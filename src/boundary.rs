@@ -17,14 +17,14 @@ pub struct Wall {
     pub pos: f64,
 }
 
-/// What the pair loop needs of a neighbour: position, velocity, volume m/rho, p * volume, rho.
+/// What the pair loop needs of a neighbour: position, velocity, volume m/rho, pressure, rho.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 pub struct Source<const D: usize> {
     pub x: Vect<D>,
     pub v: Vect<D>,
     pub vol: f64,
-    pub pv: f64,
+    pub p: f64,
     pub rho: f64,
 }
 
@@ -174,7 +174,7 @@ impl<const D: usize> Walls<D> {
                     x: gx,
                     v: gv,
                     vol,
-                    pv: pg * vol,
+                    p: pg,
                     rho,
                 },
                 id | mask,

@@ -3,8 +3,9 @@
 //! `Grid::build` bins a set of points by a counting sort (no hashing), then orders each
 //! cell by a global particle id, so that every sum over neighbours runs in one canonical
 //! order — by cell, then by id — whatever the storage order or the thread count.
-//! Cells are laid out with axis 0 fastest, so the 3 cells of a row along x are contiguous:
-//! a particle visits 3^(D-1) contiguous ranges.
+//! Cells are laid out with the last axis (the vertical) fastest, so the 3 cells of a row
+//! along it are contiguous: a particle visits 3^(D-1) contiguous ranges, and the cells of
+//! one column (one index along axis 0, the slab axis) are one contiguous block of slots.
 
 use nalgebra::SVector;
 use rayon::prelude::*;
@@ -24,7 +25,12 @@ pub struct Grid<const D: usize> {
     /// order[slot] = index of the point in the input.
     order: Vec<u32>,
     keys: Vec<u32>,
+    /// number of binned points
+    len: usize,
 }
+
+/// Entries of u32::MAX after the last slot of `Grid::order_padded`.
+pub const ORDER_PADDING: usize = 4;
 
 impl<const D: usize> Grid<D> {
     /// A grid covering [lo, hi] with cubic cells of side `cell`, plus one padding cell on
@@ -39,12 +45,13 @@ impl<const D: usize> Grid<D> {
             origin[k] = lo[k] - cell;
         }
         let mut strides = [1usize; D];
-        for k in 1..D {
-            strides[k] = strides[k - 1] * dims[k - 1];
+        for k in (0..D - 1).rev() {
+            strides[k] = strides[k + 1] * dims[k + 1];
         }
         let ncells: usize = dims.iter().product();
+        // rows along the last axis, at offsets -1, 0, +1 along each other axis (ascending)
         let mut row_offsets = vec![0isize];
-        for stride in strides.iter().skip(1) {
+        for stride in strides.iter().take(D - 1) {
             let s = *stride as isize;
             row_offsets = row_offsets
                 .iter()
@@ -61,6 +68,7 @@ impl<const D: usize> Grid<D> {
             row_offsets,
             order: Vec::new(),
             keys: Vec::new(),
+            len: 0,
         }
     }
 
@@ -126,7 +134,7 @@ impl<const D: usize> Grid<D> {
             self.start[c + 1] += self.start[c];
         }
         self.order.clear();
-        crate::terms::reserve_with_headroom(&mut self.order, n);
+        crate::terms::reserve_with_headroom(&mut self.order, n + ORDER_PADDING);
         self.order.resize(n, 0);
         // place, using `start` as running cursors, then restore
         for (i, &k) in self.keys.iter().enumerate() {
@@ -171,11 +179,34 @@ impl<const D: usize> Grid<D> {
                 }
             }
         });
+        // padding slots read as "not an input point" by vector loads past the end
+        self.order.resize(n + ORDER_PADDING, u32::MAX);
+        self.len = n;
     }
 
     /// Input index of each sorted slot.
     pub fn order(&self) -> &[u32] {
+        &self.order[..self.len]
+    }
+
+    /// `order` followed by ORDER_PADDING entries of u32::MAX.
+    pub fn order_padded(&self) -> &[u32] {
         &self.order
+    }
+
+    /// start[c]..start[c + 1] are the sorted slots of cell c (ncells + 1 entries).
+    pub fn starts(&self) -> &[u32] {
+        &self.start
+    }
+
+    /// Cells per column (one index along axis 0): a column is a contiguous block of cells.
+    pub fn column_stride(&self) -> usize {
+        self.strides[0]
+    }
+
+    /// Linear offsets of the 3^(D-1) rows around a cell, ascending.
+    pub fn row_offsets(&self) -> &[isize] {
+        &self.row_offsets
     }
 
     /// The contiguous slot ranges a..b of the 3^D cells around x (the first `n` entries of

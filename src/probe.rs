@@ -16,7 +16,7 @@ fn sums<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &Vect<D>) 
             if r2 < s2 {
                 let w = kernel.w(r2.sqrt());
                 sw += w * src.vol;
-                swp += w * src.pv;
+                swp += w * (src.p * src.vol);
             }
         }
     });

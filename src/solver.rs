@@ -99,8 +99,6 @@ pub struct Solver<const D: usize> {
     force: ForceFn<D>,
     s: State<D>,
     w: State<D>,
-    acc: Vec<Vect<D>>,
-    drho: Vec<f64>,
     accum: State<D>,
     ids: Vec<u64>,
     time: f64,
@@ -266,7 +264,6 @@ impl<const D: usize> Solver<D> {
             let counts = comm.all_gather_u64(&[s.x.len() as u64]);
             pstats.imbalance = imbalance(&counts);
         }
-        let n = s.len();
         let mut lo = [0.0; D];
         let mut hi = [0.0; D];
         for k in 0..D {
@@ -288,8 +285,6 @@ impl<const D: usize> Solver<D> {
             nb: RefCell::new(Neighborhood::new(grid, viscous || delta > 0.0)),
             force,
             w: s.clone(),
-            acc: vec![Vect::<D>::zeros(); n],
-            drho: vec![0.0; n],
             accum: State::default(),
             s,
             ids,
@@ -363,9 +358,9 @@ impl<const D: usize> Solver<D> {
         self.failed.as_ref()
     }
 
-    /// Sorts the particle arrays by (cell, id) for memory locality. The force buffers serve
-    /// as scratch (they are recomputed by the next evaluation), so the transient memory is
-    /// 16 bytes per particle.
+    /// Sorts the particle arrays by (cell, id) for memory locality. The pair loop's output
+    /// buffer serves as scratch (it is recomputed by the next evaluation), so the transient
+    /// memory is 16 bytes per particle.
     fn reorder(&mut self) {
         let perm: Vec<u32> = {
             let nb = self.nb.borrow();
@@ -381,22 +376,35 @@ impl<const D: usize> Solver<D> {
             perm.par_sort_unstable_by_key(|&i| (cells[i as usize], ids[i as usize]));
             perm
         };
-        fn permute<T: Copy + Send + Sync>(v: &mut Vec<T>, scratch: &mut Vec<T>, perm: &[u32]) {
+        fn permute<T: Copy + Send + Sync>(v: &mut [T], scratch: &mut [T], perm: &[u32]) {
+            let scratch = &mut scratch[..v.len()];
             scratch
                 .par_iter_mut()
                 .zip(perm.par_iter())
                 .for_each(|(o, &p)| *o = v[p as usize]);
-            std::mem::swap(v, scratch);
+            v.copy_from_slice(scratch);
         }
-        permute(&mut self.s.x, &mut self.acc, &perm);
-        permute(&mut self.s.v, &mut self.acc, &perm);
-        permute(&mut self.s.rho, &mut self.drho, &perm);
+        let n = self.s.len();
+        // the pair loop's output buffer serves as scratch (the next evaluation rewrites it)
+        let mut nb = self.nb.borrow_mut();
+        let scratch = nb.scratch(D * n);
+        assert!(std::mem::size_of::<Vect<D>>() == D * 8 && std::mem::align_of::<Vect<D>>() == 8);
+        // SAFETY: Vect<D> is D contiguous f64 (checked just above); the slice holds D * n.
+        let sv: &mut [Vect<D>] =
+            unsafe { std::slice::from_raw_parts_mut(scratch.as_mut_ptr() as *mut Vect<D>, n) };
+        permute(&mut self.s.x, sv, &perm);
+        permute(&mut self.s.v, sv, &perm);
         if self.verlet_prev_valid {
-            permute(&mut self.w.x, &mut self.acc, &perm);
-            permute(&mut self.w.v, &mut self.acc, &perm);
-            permute(&mut self.w.rho, &mut self.drho, &perm);
+            permute(&mut self.w.x, sv, &perm);
+            permute(&mut self.w.v, sv, &perm);
         }
-        let mut ids = vec![0u64; self.ids.len()];
+        let sr = &mut scratch[..n];
+        permute(&mut self.s.rho, sr, &perm);
+        if self.verlet_prev_valid {
+            permute(&mut self.w.rho, sr, &perm);
+        }
+        drop(nb);
+        let mut ids = vec![0u64; n];
         permute(&mut self.ids, &mut ids, &perm);
     }
 
@@ -421,15 +429,7 @@ impl<const D: usize> Solver<D> {
             &self.ids,
             &halo,
         );
-        let pairs = (self.force)(
-            &self.pp,
-            &nb,
-            &st.x,
-            &st.v,
-            &st.rho,
-            &mut self.acc,
-            &mut self.drho,
-        );
+        let pairs = (self.force)(&self.pp, &mut nb, &st.rho);
         self.stats.evaluations += 1;
         self.stats.pair_interactions += pairs;
         self.stats.ghosts = nb.ghost_count() as u64;
@@ -444,12 +444,15 @@ impl<const D: usize> Solver<D> {
             .with_min_len(MIN_LEN)
             .map(|v| v.norm_squared())
             .reduce(|| 0.0, f64::max);
-        let amax2 = self
-            .acc
-            .par_iter()
-            .with_min_len(MIN_LEN)
-            .map(|a| a.norm_squared())
-            .reduce(|| 0.0, f64::max);
+        let amax2 = {
+            let nb = self.nb.borrow();
+            let d = nb.derivs();
+            (0..d.len())
+                .into_par_iter()
+                .with_min_len(MIN_LEN)
+                .map(|i| d.acc(i).norm_squared())
+                .reduce(|| 0.0, f64::max)
+        };
         let mut m = [vmax2.sqrt(), amax2.sqrt()];
         self.comm.max_f64(&mut m);
         let [vmax, amax] = m;
@@ -616,24 +619,26 @@ impl<const D: usize> Solver<D> {
 
     /// w = s + c * (v_eval, acc, drho), with v_eval = s.v (first stage).
     fn stage_from_s(&mut self, c: f64) {
-        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let nb = self.nb.borrow();
+        let (s, d) = (&self.s, nb.derivs());
         let w = &mut self.w;
         w.update(|i, x, v, r| {
             *x = s.x[i] + s.v[i] * c;
-            *v = s.v[i] + acc[i] * c;
-            *r = s.rho[i] + drho[i] * c;
+            *v = s.v[i] + d.acc(i) * c;
+            *r = s.rho[i] + d.drho(i) * c;
         });
     }
 
     /// w = s + c * (w.v, acc, drho): derivatives evaluated at w, written in place.
     fn stage_in_place(&mut self, c: f64) {
-        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let nb = self.nb.borrow();
+        let (s, d) = (&self.s, nb.derivs());
         let w = &mut self.w;
         w.update(|i, x, v, r| {
             let ve = *v;
             *x = s.x[i] + ve * c;
-            *v = s.v[i] + acc[i] * c;
-            *r = s.rho[i] + drho[i] * c;
+            *v = s.v[i] + d.acc(i) * c;
+            *r = s.rho[i] + d.drho(i) * c;
         });
     }
 
@@ -652,37 +657,40 @@ impl<const D: usize> Solver<D> {
         }
         // k1 at s
         {
-            let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+            let nb = self.nb.borrow();
+            let (s, d) = (&self.s, nb.derivs());
             let a = &mut self.accum;
             a.update(|i, x, v, r| {
                 *x = s.v[i];
-                *v = acc[i];
-                *r = drho[i];
+                *v = d.acc(i);
+                *r = d.drho(i);
             });
         }
         self.stage_from_s(0.5 * dt);
         for (weight, c) in [(2.0, 0.5 * dt), (2.0, dt)] {
             self.eval(true);
             {
-                let (w, acc, drho) = (&self.w, &self.acc, &self.drho);
+                let nb = self.nb.borrow();
+                let (w, d) = (&self.w, nb.derivs());
                 let a = &mut self.accum;
                 a.update(|i, x, v, r| {
                     *x += w.v[i] * weight;
-                    *v += acc[i] * weight;
-                    *r += drho[i] * weight;
+                    *v += d.acc(i) * weight;
+                    *r += d.drho(i) * weight;
                 });
             }
             self.stage_in_place(c);
         }
         self.eval(true);
         let c = dt / 6.0;
-        let (s, acc, drho, a) = (&self.s, &self.acc, &self.drho, &self.accum);
+        let nb = self.nb.borrow();
+        let (s, d, a) = (&self.s, nb.derivs(), &self.accum);
         let w = &mut self.w;
         w.update(|i, x, v, r| {
             let ve = *v;
             *x = s.x[i] + (a.x[i] + ve) * c;
-            *v = s.v[i] + (a.v[i] + acc[i]) * c;
-            *r = s.rho[i] + (a.rho[i] + drho[i]) * c;
+            *v = s.v[i] + (a.v[i] + d.acc(i)) * c;
+            *r = s.rho[i] + (a.rho[i] + d.drho(i)) * c;
         });
         self.verlet_prev_valid = false;
     }
@@ -691,13 +699,14 @@ impl<const D: usize> Solver<D> {
     fn symplectic(&mut self, dt: f64) {
         self.stage_from_s(0.5 * dt);
         self.eval(true);
-        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let nb = self.nb.borrow();
+        let (s, d) = (&self.s, nb.derivs());
         let w = &mut self.w;
         w.update(|i, x, v, r| {
-            let v1 = s.v[i] + acc[i] * dt;
+            let v1 = s.v[i] + d.acc(i) * dt;
             *x = s.x[i] + (v1 + s.v[i]) * (0.5 * dt);
             *v = v1;
-            let eps = -drho[i] / *r * dt;
+            let eps = -d.drho(i) / *r * dt;
             *r = s.rho[i] * (2.0 - eps) / (2.0 + eps);
         });
         self.verlet_prev_valid = false;
@@ -709,16 +718,17 @@ impl<const D: usize> Solver<D> {
     fn verlet(&mut self, dt: f64) {
         let every = self.scene.numerics.verlet_correction_interval as u64;
         let euler = !self.verlet_prev_valid || (self.stats.steps + 1).is_multiple_of(every);
-        let (s, acc, drho) = (&self.s, &self.acc, &self.drho);
+        let nb = self.nb.borrow();
+        let (s, d) = (&self.s, nb.derivs());
         let w = &mut self.w;
         w.update(|i, x, v, r| {
-            *x = s.x[i] + s.v[i] * dt + acc[i] * (0.5 * dt * dt);
+            *x = s.x[i] + s.v[i] * dt + d.acc(i) * (0.5 * dt * dt);
             if euler {
-                *v = s.v[i] + acc[i] * dt;
-                *r = s.rho[i] + drho[i] * dt;
+                *v = s.v[i] + d.acc(i) * dt;
+                *r = s.rho[i] + d.drho(i) * dt;
             } else {
-                *v += acc[i] * (2.0 * dt);
-                *r += drho[i] * (2.0 * dt);
+                *v += d.acc(i) * (2.0 * dt);
+                *r += d.drho(i) * (2.0 * dt);
             }
         });
         self.verlet_prev_valid = true;
@@ -1059,8 +1069,6 @@ impl<const D: usize> Solver<D> {
             self.w.v.resize(n, Vect::<D>::zeros());
             self.w.rho.resize(n, 0.0);
         }
-        self.acc.resize(n, Vect::<D>::zeros());
-        self.drho.resize(n, 0.0);
         let mut ps = self.pstats.get();
         ps.migrated += leaving;
         ps.bytes_sent += 8 * sends.iter().map(|(_, b)| b.len() as u64).sum::<u64>();

@@ -1,12 +1,15 @@
-//! The 2D pair loop written with AVX2/FMA intrinsics: 4 candidates at a time, partial sums
-//! in 4 lanes combined as (l0 + l1) + (l2 + l3) — the same lane order as the portable loop,
-//! so each particle's sum runs in a fixed order whatever the thread count.
+//! The 2D symmetric pair loop written with AVX2/FMA intrinsics, 4 candidates at a time:
+//! the terms of a pair (i, j) are computed once, added to i's partial sums (4 lanes,
+//! combined as (l0 + l1) + (l2 + l3)) and scattered onto j's accumulator with vector
+//! loads and stores (the candidates of a row are contiguous slots). See `super::drive`
+//! for the order of the sums.
 
 #![cfg(target_arch = "x86_64")]
 
-use super::{LANES, Neighborhood, PairParams, molteni2009_diffusion, monaghan1992_viscosity};
-use crate::kernel::TABLE_INTERVALS;
-use crate::neighbors::Vect;
+use super::{
+    LANES, Neighborhood, OutPtr, PairParams, PairRows, drive, molteni2009_diffusion,
+    monaghan1992_viscosity,
+};
 use std::arch::x86_64::*;
 
 #[inline(always)]
@@ -17,148 +20,308 @@ unsafe fn hsum(v: __m256d) -> f64 {
 }
 
 /// # Safety
-/// The CPU must support AVX2 and FMA; `nb` must be packed with LANES padding slots.
+/// The CPU must support AVX2 and FMA; `nb` must be packed with LANES padding slots;
+/// `out` must have (D + 1) * stride entries, and no other task may touch the slots of the
+/// columns x0..x1.
 #[target_feature(enable = "avx2,fma,popcnt")]
-#[allow(clippy::too_many_arguments)]
-pub unsafe fn chunk<const VISC: bool, const DIFF: bool>(
+pub unsafe fn run<const VISC: bool, const DIFF: bool>(
     pp: &PairParams<2>,
     nb: &Neighborhood<2>,
-    x: &[Vect<2>],
-    v: &[Vect<2>],
     rho: &[f64],
-    first: usize,
-    ac: &mut [Vect<2>],
-    dr: &mut [f64],
+    out: OutPtr,
+    x0: usize,
+    x1: usize,
 ) -> u64 {
     debug_assert_eq!(LANES, 4);
     let (tscale, tdata) = pp.table.raw();
-    let tbase = tdata as *const f64;
-    let h = pp.h;
-    let mass = pp.mass;
-    let visc_scale = monaghan1992_viscosity::scale(mass, pp.alpha, pp.c0);
-    let diff_scale = molteni2009_diffusion::scale(pp.delta, h, pp.c0);
-    let px = nb.comp(0).as_ptr();
-    let py = nb.comp(1).as_ptr();
-    let pvx = nb.comp(2).as_ptr();
-    let pvy = nb.comp(3).as_ptr();
-    let pvol = nb.comp(4).as_ptr();
-    let ppv = nb.comp(5).as_ptr();
-    let prho = if VISC || DIFF {
-        nb.comp(6).as_ptr()
-    } else {
-        std::ptr::null()
-    };
-    let vscale = _mm256_set1_pd(tscale);
-    let vmaxt = _mm256_set1_pd(TABLE_INTERVALS as f64);
-    let vs2 = _mm256_set1_pd(pp.s2);
-    let vzero = _mm256_setzero_pd();
-    let vh = _mm256_set1_pd(h);
-    let veta2 = _mm256_set1_pd(0.01 * h * h);
-    // masks[k]: the first k lanes valid (k = 1..3 for a range's last, partial group)
+    let stride = nb.stride;
     let lane_idx = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
-    let masks: [__m256d; LANES + 1] =
-        std::array::from_fn(|k| _mm256_cmp_pd::<_CMP_LT_OQ>(lane_idx, _mm256_set1_pd(k as f64)));
-    let mut pairs = 0u64;
-    for (k, (a_out, d_out)) in ac.iter_mut().zip(dr.iter_mut()).enumerate() {
-        let i = first + k;
-        let rhoi = rho[i];
-        let pi = pp.eos.pressure(rhoi);
-        let xi = _mm256_set1_pd(x[i][0]);
-        let yi = _mm256_set1_pd(x[i][1]);
-        let vxi = _mm256_set1_pd(v[i][0]);
-        let vyi = _mm256_set1_pd(v[i][1]);
-        let vpi = _mm256_set1_pd(pi);
-        let vrhoi = _mm256_set1_pd(rhoi);
-        let mut sax = vzero;
-        let mut say = vzero;
-        let mut sd = vzero;
-        let mut svx = vzero;
-        let mut svy = vzero;
-        let mut sdiff = vzero;
+    let mut k = Avx::<VISC, DIFF> {
+        tbase: tdata as *const f64,
+        px: nb.comp(0).as_ptr(),
+        py: nb.comp(1).as_ptr(),
+        pvx: nb.comp(2).as_ptr(),
+        pvy: nb.comp(3).as_ptr(),
+        pvol: nb.comp(4).as_ptr(),
+        pp: nb.comp(5).as_ptr(),
+        prho: if VISC || DIFF {
+            nb.comp(6).as_ptr()
+        } else {
+            std::ptr::null()
+        },
+        order: nb.grid.order_padded().as_ptr(),
+        rho_own: rho,
+        order_slice: nb.grid.order_padded(),
+        mx: out.0,
+        my: unsafe { out.0.add(stride) },
+        mc: unsafe { out.0.add(2 * stride) },
+        gravity: [pp.gravity[0], pp.gravity[1]],
+        vscale: _mm256_set1_pd(tscale),
+        vs2: _mm256_set1_pd(pp.s2),
+        vh: _mm256_set1_pd(pp.h),
+        veta2: _mm256_set1_pd(0.01 * pp.h * pp.h),
+        vvsm: _mm256_set1_pd(pp.mass * monaghan1992_viscosity::scale(pp.mass, pp.alpha, pp.c0)),
+        inv_mass: 1.0 / pp.mass,
+        vds: _mm256_set1_pd(molteni2009_diffusion::scale(pp.delta, pp.h, pp.c0)),
+        vnf: _mm_set1_epi32(nb.nf as i32),
+        masks: std::array::from_fn(|k| {
+            _mm256_cmp_pd::<_CMP_LT_OQ>(lane_idx, _mm256_set1_pd(k as f64))
+        }),
+    };
+    drive(&mut k, &nb.grid, nb.nf as u32, x0, x1)
+}
+
+struct Avx<'a, const VISC: bool, const DIFF: bool> {
+    tbase: *const f64,
+    px: *const f64,
+    py: *const f64,
+    pvx: *const f64,
+    pvy: *const f64,
+    pvol: *const f64,
+    pp: *const f64,
+    prho: *const f64,
+    order: *const u32,
+    order_slice: &'a [u32],
+    rho_own: &'a [f64],
+    mx: *mut f64,
+    my: *mut f64,
+    mc: *mut f64,
+    gravity: [f64; 2],
+    vscale: __m256d,
+    vs2: __m256d,
+    vh: __m256d,
+    veta2: __m256d,
+    /// mass times the viscous scale
+    vvsm: __m256d,
+    inv_mass: f64,
+    vds: __m256d,
+    vnf: __m128i,
+    /// masks[k]: the first k lanes valid (k = 1..3 for a range's last, partial group)
+    masks: [__m256d; LANES + 1],
+}
+
+struct Pass {
+    i: usize,
+    rho: f64,
+    x: __m256d,
+    y: __m256d,
+    vx: __m256d,
+    vy: __m256d,
+    p: __m256d,
+    vol: __m256d,
+    vrho: __m256d,
+    sax: __m256d,
+    say: __m256d,
+    sc: __m256d,
+}
+
+impl<const VISC: bool, const DIFF: bool> Avx<'_, VISC, DIFF> {
+    /// The pairs of p.i with the 4 slots j..j + 4 (`FULL`) or with those of them that
+    /// `valid` marks (the last, partial group of a range).
+    #[inline(always)]
+    unsafe fn group<const OWN: bool, const SCAT: bool, const FULL: bool>(
+        &mut self,
+        p: &mut Pass,
+        j: usize,
+        valid: __m256d,
+    ) -> u32 {
         let mut cnt = 0u32;
-        let (ranges, nr) = nb.grid.ranges(&x[i]);
-        for &(a, b) in &ranges[..nr] {
-            let mut j = a;
-            while j < b {
-                unsafe {
-                    let dx = _mm256_sub_pd(xi, _mm256_loadu_pd(px.add(j)));
-                    let dy = _mm256_sub_pd(yi, _mm256_loadu_pd(py.add(j)));
-                    let r2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
-                    // lanes past the end of the range contribute nothing
-                    let valid = masks[(b - j).min(LANES)];
-                    let inside = _mm256_and_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(r2, vs2), valid);
-                    let m = _mm256_movemask_pd(inside);
-                    if m == 0 {
-                        // all four outside the support: their terms are exact zeros, and
-                        // adding zeros never changes a sum, so skipping is bit-identical
-                        j += LANES;
-                        continue;
-                    }
-                    cnt += (m as u32).count_ones();
-                    let t = _mm256_min_pd(_mm256_mul_pd(r2, vscale), vmaxt);
-                    let idx = _mm256_cvttpd_epi32(t);
-                    let frac = _mm256_sub_pd(t, _mm256_cvtepi32_pd(idx));
-                    // four (value, slope) pairs, transposed (faster than gathers on Zen)
-                    let i0 = _mm_cvtsi128_si32(idx) as usize;
-                    let i1 = _mm_extract_epi32::<1>(idx) as usize;
-                    let i2 = _mm_extract_epi32::<2>(idx) as usize;
-                    let i3 = _mm_extract_epi32::<3>(idx) as usize;
-                    let p0 = _mm_loadu_pd(tbase.add(2 * i0));
-                    let p1 = _mm_loadu_pd(tbase.add(2 * i1));
-                    let p2 = _mm_loadu_pd(tbase.add(2 * i2));
-                    let p3 = _mm_loadu_pd(tbase.add(2 * i3));
-                    let lo = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(p0), p2);
-                    let hi = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(p1), p3);
-                    let ta = _mm256_unpacklo_pd(lo, hi);
-                    let tb = _mm256_unpackhi_pd(lo, hi);
-                    // masked lanes (past the range, or beyond the support) give exact zeros
-                    let f = _mm256_and_pd(_mm256_fmadd_pd(tb, frac, ta), inside);
-                    let vol = _mm256_loadu_pd(pvol.add(j));
-                    let pv = _mm256_loadu_pd(ppv.add(j));
-                    let coef = _mm256_mul_pd(f, _mm256_fmadd_pd(vpi, vol, pv));
-                    sax = _mm256_fmadd_pd(coef, dx, sax);
-                    say = _mm256_fmadd_pd(coef, dy, say);
-                    let dvx = _mm256_sub_pd(vxi, _mm256_loadu_pd(pvx.add(j)));
-                    let dvy = _mm256_sub_pd(vyi, _mm256_loadu_pd(pvy.add(j)));
-                    let dvdx = _mm256_fmadd_pd(dvy, dy, _mm256_mul_pd(dvx, dx));
-                    sd = _mm256_fmadd_pd(_mm256_mul_pd(dvdx, f), vol, sd);
-                    let rhoj = if VISC || DIFF {
-                        _mm256_loadu_pd(prho.add(j))
-                    } else {
-                        vzero
-                    };
-                    if VISC {
-                        let den =
-                            _mm256_mul_pd(_mm256_add_pd(r2, veta2), _mm256_add_pd(vrhoi, rhoj));
-                        let mu = _mm256_div_pd(_mm256_mul_pd(vh, _mm256_min_pd(dvdx, vzero)), den);
-                        let cv = _mm256_mul_pd(f, mu);
-                        svx = _mm256_fmadd_pd(cv, dx, svx);
-                        svy = _mm256_fmadd_pd(cv, dy, svy);
-                    }
-                    if DIFF {
-                        let t = _mm256_mul_pd(_mm256_sub_pd(rhoj, vrhoi), _mm256_mul_pd(f, vol));
-                        sdiff = _mm256_add_pd(sdiff, t);
-                    }
+        unsafe {
+            let dx = _mm256_sub_pd(p.x, _mm256_loadu_pd(self.px.add(j)));
+            let dy = _mm256_sub_pd(p.y, _mm256_loadu_pd(self.py.add(j)));
+            let r2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
+            // lanes past the end of the range (last group only) contribute nothing
+            let inside = _mm256_cmp_pd::<_CMP_LT_OQ>(r2, self.vs2);
+            let inside = if FULL {
+                inside
+            } else {
+                _mm256_and_pd(inside, valid)
+            };
+            let m = _mm256_movemask_pd(inside);
+            if m == 0 {
+                // all four outside the support: nothing to add anywhere (the same
+                // groups are skipped in every decomposition, so sums stay identical)
+                return 0;
+            }
+            // lanes outside read entry 0 (their value is masked below); inside, r2 < s2
+            // keeps the index within the table (TABLE_INTERVALS + 1 entries)
+            let t = _mm256_mul_pd(_mm256_and_pd(r2, inside), self.vscale);
+            let idx = _mm256_cvttpd_epi32(t);
+            let frac = _mm256_sub_pd(t, _mm256_cvtepi32_pd(idx));
+            // four (value, slope) pairs, transposed (faster than gathers on Zen)
+            let tb = self.tbase;
+            let i0 = _mm_cvtsi128_si32(idx) as usize;
+            let i1 = _mm_extract_epi32::<1>(idx) as usize;
+            let i2 = _mm_extract_epi32::<2>(idx) as usize;
+            let i3 = _mm_extract_epi32::<3>(idx) as usize;
+            let p0 = _mm_loadu_pd(tb.add(2 * i0));
+            let p1 = _mm_loadu_pd(tb.add(2 * i1));
+            let p2 = _mm_loadu_pd(tb.add(2 * i2));
+            let p3 = _mm_loadu_pd(tb.add(2 * i3));
+            let lo = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(p0), p2);
+            let hi = _mm256_insertf128_pd::<1>(_mm256_castpd128_pd256(p1), p3);
+            let ta = _mm256_unpacklo_pd(lo, hi);
+            let tbv = _mm256_unpackhi_pd(lo, hi);
+            // masked lanes (past the range, or beyond the support) give exact zeros
+            let f = _mm256_and_pd(_mm256_fmadd_pd(tbv, frac, ta), inside);
+            // w = F vol_i vol_j: the pair's common factor, the same on both sides
+            let w = _mm256_mul_pd(_mm256_mul_pd(f, _mm256_loadu_pd(self.pvol.add(j))), p.vol);
+            let mut q = _mm256_mul_pd(w, _mm256_add_pd(p.p, _mm256_loadu_pd(self.pp.add(j))));
+            let dvx = _mm256_sub_pd(p.vx, _mm256_loadu_pd(self.pvx.add(j)));
+            let dvy = _mm256_sub_pd(p.vy, _mm256_loadu_pd(self.pvy.add(j)));
+            let dvdx = _mm256_fmadd_pd(dvy, dy, _mm256_mul_pd(dvx, dx));
+            let rhoj = if VISC || DIFF {
+                _mm256_loadu_pd(self.prho.add(j))
+            } else {
+                _mm256_setzero_pd()
+            };
+            if VISC {
+                let den = _mm256_mul_pd(_mm256_add_pd(r2, self.veta2), _mm256_add_pd(p.vrho, rhoj));
+                let mu = _mm256_div_pd(
+                    _mm256_mul_pd(self.vh, _mm256_min_pd(dvdx, _mm256_setzero_pd())),
+                    den,
+                );
+                q = _mm256_fnmadd_pd(_mm256_mul_pd(f, mu), self.vvsm, q);
+            }
+            let d = if DIFF {
+                _mm256_mul_pd(self.vds, _mm256_sub_pd(rhoj, p.vrho))
+            } else {
+                _mm256_setzero_pd()
+            };
+            if OWN {
+                p.sax = _mm256_fmadd_pd(q, dx, p.sax);
+                p.say = _mm256_fmadd_pd(q, dy, p.say);
+                p.sc = if DIFF {
+                    _mm256_fmadd_pd(w, _mm256_fmadd_pd(p.vrho, dvdx, d), p.sc)
+                } else {
+                    _mm256_fmadd_pd(w, dvdx, p.sc)
+                };
+                cnt += (m as u32).count_ones();
+            }
+            if SCAT {
+                let t = q;
+                let c = if DIFF {
+                    _mm256_mul_pd(w, _mm256_fmsub_pd(rhoj, dvdx, d))
+                } else {
+                    _mm256_mul_pd(w, dvdx)
+                };
+                let (ox, oy, oc) = (self.mx.add(j), self.my.add(j), self.mc.add(j));
+                if FULL {
+                    _mm256_storeu_pd(ox, _mm256_fnmadd_pd(t, dx, _mm256_loadu_pd(ox)));
+                    _mm256_storeu_pd(oy, _mm256_fnmadd_pd(t, dy, _mm256_loadu_pd(oy)));
+                    _mm256_storeu_pd(oc, _mm256_add_pd(_mm256_loadu_pd(oc), c));
+                } else {
+                    // the last, partial group: never touch slots past the range
+                    // (they may belong to another task)
+                    let vm = _mm256_castpd_si256(valid);
+                    let lx = _mm256_maskload_pd(ox, vm);
+                    let ly = _mm256_maskload_pd(oy, vm);
+                    let lc = _mm256_maskload_pd(oc, vm);
+                    _mm256_maskstore_pd(ox, vm, _mm256_fnmadd_pd(t, dx, lx));
+                    _mm256_maskstore_pd(oy, vm, _mm256_fnmadd_pd(t, dy, ly));
+                    _mm256_maskstore_pd(oc, vm, _mm256_add_pd(lc, c));
                 }
+                // owned neighbours j count this pair on their side
+                let ord = _mm_loadu_si128(self.order.add(j) as *const __m128i);
+                let own_j = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(self.vnf, ord)));
+                cnt += ((own_j & m) as u32).count_ones();
+            }
+        }
+        cnt
+    }
+
+    #[inline(always)]
+    unsafe fn row_impl<const OWN: bool, const SCAT: bool>(
+        &mut self,
+        p: &mut Pass,
+        a: usize,
+        b: usize,
+    ) -> u64 {
+        let mut cnt = 0u32;
+        let mut j = a;
+        let all = self.masks[LANES];
+        unsafe {
+            while j + LANES <= b {
+                cnt += self.group::<OWN, SCAT, true>(p, j, all);
                 j += LANES;
             }
-        }
-        let mut ai = pp.gravity;
-        unsafe {
-            ai[0] -= hsum(sax) / rhoi;
-            ai[1] -= hsum(say) / rhoi;
-            if VISC {
-                ai[0] += hsum(svx) * visc_scale;
-                ai[1] += hsum(svy) * visc_scale;
+            if j < b {
+                cnt += self.group::<OWN, SCAT, false>(p, j, self.masks[b - j]);
             }
-            let mut di = rhoi * hsum(sd);
-            if DIFF {
-                di += diff_scale * hsum(sdiff);
-            }
-            *d_out = di;
         }
-        *a_out = ai;
-        pairs += cnt.saturating_sub(1) as u64;
+        cnt as u64
     }
-    pairs
+}
+
+impl<const VISC: bool, const DIFF: bool> PairRows for Avx<'_, VISC, DIFF> {
+    type Pass = Pass;
+
+    #[inline(always)]
+    fn zero(&mut self, a: usize, b: usize) {
+        for s in a..b {
+            // SAFETY: slots a..b belong to this task.
+            unsafe {
+                *self.mx.add(s) = 0.0;
+                *self.my.add(s) = 0.0;
+                *self.mc.add(s) = 0.0;
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn begin(&self, i: usize, own: bool) -> Pass {
+        // SAFETY: i is a packed slot; AVX is enabled in the caller.
+        unsafe {
+            let rho = if VISC || DIFF {
+                *self.prho.add(i)
+            } else if own {
+                self.rho_own[self.order_slice[i] as usize]
+            } else {
+                0.0
+            };
+            Pass {
+                i,
+                rho,
+                x: _mm256_set1_pd(*self.px.add(i)),
+                y: _mm256_set1_pd(*self.py.add(i)),
+                vx: _mm256_set1_pd(*self.pvx.add(i)),
+                vy: _mm256_set1_pd(*self.pvy.add(i)),
+                p: _mm256_set1_pd(*self.pp.add(i)),
+                vol: _mm256_set1_pd(*self.pvol.add(i)),
+                vrho: _mm256_set1_pd(rho),
+                sax: _mm256_setzero_pd(),
+                say: _mm256_setzero_pd(),
+                sc: _mm256_setzero_pd(),
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn row(&mut self, p: &mut Pass, a: usize, b: usize, own: bool, scatter: bool) -> u64 {
+        // SAFETY: AVX2/FMA are enabled in `run`, the only caller; a..b are packed slots
+        // after p.i, and scatter is set only for slots of this task.
+        unsafe {
+            match (own, scatter) {
+                (true, true) => self.row_impl::<true, true>(p, a, b),
+                (true, false) => self.row_impl::<true, false>(p, a, b),
+                (false, true) => self.row_impl::<false, true>(p, a, b),
+                (false, false) => 0,
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn finish(&mut self, p: Pass) {
+        let i = p.i;
+        // SAFETY: i is an owned slot of this task.
+        unsafe {
+            let mx = *self.mx.add(i) + hsum(p.sax);
+            let my = *self.my.add(i) + hsum(p.say);
+            *self.mx.add(i) = self.gravity[0] - mx * self.inv_mass;
+            *self.my.add(i) = self.gravity[1] - my * self.inv_mass;
+            let c = *self.mc.add(i) + hsum(p.sc);
+            let vol = *self.pvol.add(i);
+            *self.mc.add(i) = if DIFF { c / vol } else { c * p.rho / vol };
+        }
+    }
 }

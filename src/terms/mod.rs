@@ -3,9 +3,13 @@
 //! Seed forms (Cherfils et al. 2010):
 //!   du_i/dt = -(1/ρ_i) Σ_j (p_i + p_j) ∇W_ij V_j + g,
 //!   dρ_i/dt = ρ_i Σ_j (u_i - u_j)·∇W_ij V_j,
-//! plus the optional terms the scene asks for. The loop is generic over const flags, and
-//! `select` picks the monomorphised variant once, when the simulation is built: a scene
-//! without viscosity never computes a viscous term.
+//! plus the optional terms the scene asks for, computed once per pair (i, j) with the
+//! common factor w = F V_i V_j (∇W_ij = F r_ij, V = m/ρ, one particle mass m):
+//!   du_i/dt = g - (1/m) Σ_j w (p_i + p_j) r_ij,   dρ_i/dt = (ρ_i/V_i) Σ_j w u_ij·r_ij,
+//! and j receives the same terms with r_ji = -r_ij (see `drive` for the order of the sums).
+//! The loop is generic over const flags, and `select` picks the monomorphised variant
+//! once, when the simulation is built: a scene without viscosity never computes a viscous
+//! term.
 
 #[cfg(target_arch = "x86_64")]
 pub mod avx2_2d;
@@ -36,7 +40,8 @@ pub struct PairParams<const D: usize> {
 
 /// Everything a particle can see: owned fluid, halo and ghosts, binned and packed in
 /// canonical (cell, id) order, as a struct of arrays: component c of slot s is
-/// `data[c * stride + s]`, with components x_0..x_D, v_0..v_D, vol (= m/ρ), pv (= p vol), ρ.
+/// `data[c * stride + s]`, with components x_0..x_D, v_0..v_D, vol (= m/ρ), p, ρ.
+/// The pair loop writes its results into `out`, in slot order (see `derivs`).
 #[derive(Debug, Clone)]
 pub struct Neighborhood<const D: usize> {
     pub grid: Grid<D>,
@@ -47,6 +52,45 @@ pub struct Neighborhood<const D: usize> {
     ghost_id: Vec<u64>,
     /// whether the density component is packed (only the viscous and diffusive terms read it)
     with_rho: bool,
+    /// number of owned fluid particles (input indices 0..nf)
+    nf: usize,
+    /// slot of each owned particle
+    slot_of: Vec<u32>,
+    /// the pair loop's output: acceleration components 0..D and the density rate (D), of
+    /// slot s at `out[c * stride + s]` (accumulators during the loop)
+    out: Vec<f64>,
+}
+
+/// The derivatives of the last force evaluation, by owned particle.
+#[derive(Clone, Copy)]
+pub struct Derivs<'a, const D: usize> {
+    out: &'a [f64],
+    stride: usize,
+    slot_of: &'a [u32],
+}
+
+impl<const D: usize> Derivs<'_, D> {
+    /// Acceleration of owned particle i.
+    #[inline(always)]
+    pub fn acc(&self, i: usize) -> Vect<D> {
+        let s = self.slot_of[i] as usize;
+        Vect::<D>::from_fn(|k, _| self.out[k * self.stride + s])
+    }
+
+    /// Density rate of owned particle i.
+    #[inline(always)]
+    pub fn drho(&self, i: usize) -> f64 {
+        self.out[D * self.stride + self.slot_of[i] as usize]
+    }
+
+    /// Number of owned particles.
+    pub fn len(&self) -> usize {
+        self.slot_of.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.slot_of.is_empty()
+    }
 }
 
 /// Lanes of the pair loop; the packed arrays carry this many padding slots.
@@ -63,6 +107,28 @@ impl<const D: usize> Neighborhood<D> {
             ghosts: Vec::new(),
             ghost_id: Vec::new(),
             with_rho,
+            nf: 0,
+            slot_of: Vec::new(),
+            out: Vec::new(),
+        }
+    }
+
+    /// The output buffer as scratch of at least `n` entries (its contents are lost until
+    /// the next pair loop).
+    pub fn scratch(&mut self, n: usize) -> &mut [f64] {
+        if self.out.len() < n {
+            reserve_with_headroom(&mut self.out, n);
+            self.out.resize(n, 0.0);
+        }
+        &mut self.out[..]
+    }
+
+    /// The derivatives written by the last pair loop (valid until the next `build`).
+    pub fn derivs(&self) -> Derivs<'_, D> {
+        Derivs {
+            out: &self.out,
+            stride: self.stride,
+            slot_of: &self.slot_of,
         }
     }
 
@@ -79,7 +145,7 @@ impl<const D: usize> Neighborhood<D> {
         self.len == 0
     }
 
-    /// Component c (0..D position, D..2D velocity, 2D volume, 2D+1 p*volume, 2D+2 density), all slots
+    /// Component c (0..D position, D..2D velocity, 2D volume, 2D+1 pressure, 2D+2 density), all slots
     /// plus LANES padding slots.
     #[inline(always)]
     pub fn comp(&self, c: usize) -> &[f64] {
@@ -92,7 +158,7 @@ impl<const D: usize> Neighborhood<D> {
             x: Vect::<D>::from_fn(|k, _| self.data[k * self.stride + s]),
             v: Vect::<D>::from_fn(|k, _| self.data[(D + k) * self.stride + s]),
             vol: self.data[2 * D * self.stride + s],
-            pv: self.data[(2 * D + 1) * self.stride + s],
+            p: self.data[(2 * D + 1) * self.stride + s],
             // NaN when the density is not packed (no term of this scene reads it)
             rho: if self.with_rho {
                 self.data[(2 * D + 2) * self.stride + s]
@@ -131,7 +197,7 @@ impl<const D: usize> Neighborhood<D> {
             x: Vect::zeros(),
             v: Vect::zeros(),
             vol: 0.0,
-            pv: 0.0,
+            p: 0.0,
             rho: 0.0,
         };
         reserve_with_headroom(&mut self.ghosts, total);
@@ -219,7 +285,7 @@ impl<const D: usize> Neighborhood<D> {
                             c if c < D => x[k][c],
                             c if c < 2 * D => v[k][c - D],
                             c if c == 2 * D => mass / rho[k],
-                            c if c == 2 * D + 1 => eos.pressure(rho[k]) * mass / rho[k],
+                            c if c == 2 * D + 1 => eos.pressure(rho[k]),
                             _ => rho[k],
                         }
                     } else if k < nf + nh {
@@ -228,7 +294,7 @@ impl<const D: usize> Neighborhood<D> {
                             c if c < D => halo.x[k - nf][c],
                             c if c < 2 * D => halo.v[k - nf][c - D],
                             c if c == 2 * D => mass / r,
-                            c if c == 2 * D + 1 => eos.pressure(r) * mass / r,
+                            c if c == 2 * D + 1 => eos.pressure(r),
                             _ => r,
                         }
                     } else {
@@ -237,7 +303,7 @@ impl<const D: usize> Neighborhood<D> {
                             c if c < D => g.x[c],
                             c if c < 2 * D => g.v[c - D],
                             c if c == 2 * D => g.vol,
-                            c if c == 2 * D + 1 => g.pv,
+                            c if c == 2 * D + 1 => g.p,
                             _ => g.rho,
                         }
                     };
@@ -246,6 +312,37 @@ impl<const D: usize> Neighborhood<D> {
                 let pad = if c == 2 * D { 1.0 } else { 0.0 };
                 out[n..].iter_mut().for_each(|o| *o = pad);
             });
+        self.nf = nf;
+        self.slot_of.clear();
+        reserve_with_headroom(&mut self.slot_of, nf);
+        self.slot_of.resize(nf, 0);
+        {
+            let so = SlotPtr(self.slot_of.as_mut_ptr());
+            order
+                .par_iter()
+                .enumerate()
+                .with_min_len(4096)
+                .for_each(|(s, &k)| {
+                    if (k as usize) < nf {
+                        // SAFETY: `order` is a permutation, so each owned index is written once.
+                        unsafe { so.write(k as usize, s as u32) };
+                    }
+                });
+        }
+    }
+}
+
+#[derive(Clone, Copy)]
+struct SlotPtr(*mut u32);
+// SAFETY: used only to write distinct entries of `slot_of` from parallel tasks.
+unsafe impl Send for SlotPtr {}
+unsafe impl Sync for SlotPtr {}
+
+impl SlotPtr {
+    /// # Safety
+    /// k in bounds, and no other task writes entry k.
+    unsafe fn write(self, k: usize, v: u32) {
+        unsafe { *self.0.add(k) = v };
     }
 }
 
@@ -257,17 +354,11 @@ pub fn reserve_with_headroom<T>(v: &mut Vec<T>, n: usize) {
     }
 }
 
-/// Signature of a monomorphised pair loop; returns the number of pair interactions
-/// (neighbours inside the support, self excluded).
-pub type ForceFn<const D: usize> = fn(
-    &PairParams<D>,
-    &Neighborhood<D>,
-    &[Vect<D>],
-    &[Vect<D>],
-    &[f64],
-    &mut [Vect<D>],
-    &mut [f64],
-) -> u64;
+/// Signature of a monomorphised pair loop: fills `nb`'s derivatives (see
+/// `Neighborhood::derivs`) for the owned particles, whose densities are `rho` (input order),
+/// and returns the number of pair interactions (neighbours inside the support, self
+/// excluded).
+pub type ForceFn<const D: usize> = fn(&PairParams<D>, &mut Neighborhood<D>, &[f64]) -> u64;
 
 /// Whether this CPU runs the AVX2 build of the pair loop.
 pub fn simd_available() -> bool {
@@ -298,183 +389,396 @@ pub fn select<const D: usize>(viscous: bool, diffusive: bool) -> ForceFn<D> {
     }
 }
 
-const CHUNK: usize = 128;
+/// One pass over the pairs of a chunk of columns, implemented by the portable loop and the
+/// AVX2 one. For each pair (i, j), i < j in canonical order, the pair's terms are computed
+/// once, by i's pass: added to i's partial sums (`own`: i is an owned particle of the
+/// chunk) and scattered onto j's accumulator (`scatter`: j's column is in the chunk).
+pub trait PairRows {
+    type Pass;
+    /// Zeros the accumulators of slots a..b.
+    fn zero(&mut self, a: usize, b: usize);
+    /// Starts i's pass.
+    fn begin(&self, i: usize, own: bool) -> Self::Pass;
+    /// The pairs of i with the slots a..b (all after i); returns the pair interactions
+    /// counted (i's side when `own`, the owned j's side when `scatter`).
+    fn row(&mut self, p: &mut Self::Pass, a: usize, b: usize, own: bool, scatter: bool) -> u64;
+    /// Ends an owned i's pass: its accumulator (the scattered terms of every j before it)
+    /// plus its partial sums give its acceleration and density rate, written in place.
+    fn finish(&mut self, p: Self::Pass);
+}
 
-/// Accelerations and density rates of the owned particles (gather form: each particle
-/// sums over its neighbours in canonical order, in LANES interleaved partial sums that are
-/// combined in a fixed order; no write conflicts, so the result does not depend on the
-/// thread count).
+/// Raw, shareable view of the derivative buffer: chunks write disjoint slot ranges.
+#[derive(Clone, Copy)]
+pub struct OutPtr(pub *mut f64);
+// SAFETY: every chunk of `forces` writes only the slots of its own columns.
+unsafe impl Send for OutPtr {}
+unsafe impl Sync for OutPtr {}
+
+/// The symmetric pair loop over the columns X0..X1 of the grid (axis 0), run by one task.
+///
+/// Each particle's sum runs in one fixed order, whatever the chunking, the thread count or
+/// the MPI decomposition: first the terms of every neighbour j before it in canonical
+/// order, one by one in that order (scattered by j's pass, which always runs before), then
+/// its own partial sums over the neighbours after it (LANES interleaved sums combined in a
+/// fixed order). The column X0 - 1 before the chunk (the last of the previous chunk, or halo)
+/// is passed over again, scattering only onto the chunk.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn drive<const D: usize, K: PairRows>(
+    k: &mut K,
+    grid: &Grid<D>,
+    nf: u32,
+    x0: usize,
+    x1: usize,
+) -> u64 {
+    let cs = grid.column_stride();
+    let st = grid.starts();
+    let order = grid.order_padded();
+    let offs = grid.row_offsets();
+    let slot = |c: usize| st[c] as usize;
+    let mut pairs = 0u64;
+    k.zero(slot(x0 * cs), slot(x1 * cs));
+    if x0 > 0 {
+        for c in (x0 - 1) * cs..x0 * cs {
+            for i in slot(c)..slot(c + 1) {
+                let mut p = k.begin(i, false);
+                for &off in offs {
+                    let r = (c as isize + off) as usize;
+                    if off > 0 && r / cs == x0 {
+                        pairs += k.row(&mut p, slot(r - 1), slot(r + 2), false, true);
+                    }
+                }
+            }
+        }
+    }
+    for c in x0 * cs..x1 * cs {
+        for i in slot(c)..slot(c + 1) {
+            let own = order[i] < nf;
+            let mut p = k.begin(i, own);
+            pairs += k.row(&mut p, i + 1, slot(c + 2), own, true);
+            for &off in offs {
+                if off <= 0 {
+                    continue;
+                }
+                let r = (c as isize + off) as usize;
+                let scatter = r / cs < x1;
+                if own || scatter {
+                    pairs += k.row(&mut p, slot(r - 1), slot(r + 2), own, scatter);
+                }
+            }
+            if own {
+                k.finish(p);
+            }
+        }
+    }
+    pairs
+}
+
+/// Splits the columns holding owned particles into about `n` chunks of similar slot counts.
+fn chunks<const D: usize>(grid: &Grid<D>, lo: usize, hi: usize, n: usize) -> Vec<(usize, usize)> {
+    let cs = grid.column_stride();
+    let st = grid.starts();
+    let slot = |x: usize| st[x * cs] as usize;
+    let (s0, s1) = (slot(lo), slot(hi));
+    let n = n.clamp(1, (hi - lo).max(1));
+    let mut out = Vec::with_capacity(n);
+    let mut a = lo;
+    for q in 1..=n {
+        let target = s0 + (s1 - s0) * q / n;
+        let mut b = a + 1;
+        while b < hi && slot(b) < target {
+            b += 1;
+        }
+        if q == n {
+            b = hi;
+        }
+        if b > a {
+            out.push((a, b));
+            a = b;
+        }
+        if a >= hi {
+            break;
+        }
+    }
+    out
+}
+
+/// Accelerations and density rates of the owned particles, by the symmetric pair loop over
+/// chunks of columns in parallel (see `drive`).
 fn forces<const D: usize, const VISC: bool, const DIFF: bool, const AVX: bool>(
     pp: &PairParams<D>,
-    nb: &Neighborhood<D>,
-    x: &[Vect<D>],
-    v: &[Vect<D>],
+    nb: &mut Neighborhood<D>,
     rho: &[f64],
-    acc: &mut [Vect<D>],
-    drho: &mut [f64],
 ) -> u64 {
-    acc.par_chunks_mut(CHUNK)
-        .zip(drho.par_chunks_mut(CHUNK))
-        .enumerate()
-        .map(|(c, (ac, dr))| {
-            let first = c * CHUNK;
-            #[cfg(target_arch = "x86_64")]
-            if AVX {
-                if D == 2 {
-                    // SAFETY: AVX is true only when `simd_available()` found avx2 and fma;
-                    // D == 2, so the casts are identities.
-                    return unsafe {
-                        avx2_2d::chunk::<VISC, DIFF>(
-                            &*(pp as *const PairParams<D> as *const PairParams<2>),
-                            &*(nb as *const Neighborhood<D> as *const Neighborhood<2>),
-                            &*(x as *const [Vect<D>] as *const [Vect<2>]),
-                            &*(v as *const [Vect<D>] as *const [Vect<2>]),
-                            rho,
-                            first,
-                            &mut *(ac as *mut [Vect<D>] as *mut [Vect<2>]),
-                            dr,
-                        )
-                    };
+    let nf = nb.nf;
+    let ncomp = D + 1;
+    let stride = nb.stride;
+    let mut out = std::mem::take(&mut nb.out);
+    reserve_with_headroom(&mut out, ncomp * stride);
+    out.resize(ncomp * stride, 0.0);
+    if nf == 0 {
+        nb.out = out;
+        return 0;
+    }
+    let pairs = {
+        let nb = &*nb;
+        // the columns holding owned particles
+        let (lo, hi) = nb
+            .slot_of
+            .par_iter()
+            .with_min_len(4096)
+            .map(|&s| {
+                let x = nb.comp(0)[s as usize];
+                let c = nb.grid.axis_cell(0, x);
+                (c, c)
+            })
+            .reduce(|| (usize::MAX, 0), |a, b| (a.0.min(b.0), a.1.max(b.1)));
+        let threads = rayon::current_num_threads();
+        let plan = if threads == 1 {
+            vec![(lo, hi + 1)]
+        } else {
+            chunks(&nb.grid, lo, hi + 1, threads)
+        };
+        let ptr = OutPtr(out.as_mut_ptr());
+        plan.par_iter()
+            .map(|&(x0, x1)| {
+                #[cfg(target_arch = "x86_64")]
+                if AVX {
+                    if D == 2 {
+                        // SAFETY: AVX is true only when `simd_available()` found avx2 and fma;
+                        // D == 2, so the cast is an identity; chunks write disjoint slots.
+                        return unsafe {
+                            avx2_2d::run::<VISC, DIFF>(
+                                &*(pp as *const PairParams<D> as *const PairParams<2>),
+                                &*(nb as *const Neighborhood<D> as *const Neighborhood<2>),
+                                rho,
+                                ptr,
+                                x0,
+                                x1,
+                            )
+                        };
+                    }
+                    // SAFETY: as above.
+                    return unsafe { run_avx2::<D, VISC, DIFF>(pp, nb, rho, ptr, x0, x1) };
                 }
-                // SAFETY: as above.
-                return unsafe { chunk_avx2::<D, VISC, DIFF>(pp, nb, x, v, rho, first, ac, dr) };
-            }
-            chunk::<D, VISC, DIFF>(pp, nb, x, v, rho, first, ac, dr)
-        })
-        .sum()
+                run::<D, VISC, DIFF>(pp, nb, rho, ptr, x0, x1)
+            })
+            .sum()
+    };
+    nb.out = out;
+    pairs
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-#[allow(clippy::too_many_arguments)]
-unsafe fn chunk_avx2<const D: usize, const VISC: bool, const DIFF: bool>(
+unsafe fn run_avx2<const D: usize, const VISC: bool, const DIFF: bool>(
     pp: &PairParams<D>,
     nb: &Neighborhood<D>,
-    x: &[Vect<D>],
-    v: &[Vect<D>],
     rho: &[f64],
-    first: usize,
-    ac: &mut [Vect<D>],
-    dr: &mut [f64],
+    out: OutPtr,
+    x0: usize,
+    x1: usize,
 ) -> u64 {
-    chunk::<D, VISC, DIFF>(pp, nb, x, v, rho, first, ac, dr)
+    run::<D, VISC, DIFF>(pp, nb, rho, out, x0, x1)
 }
 
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn chunk<const D: usize, const VISC: bool, const DIFF: bool>(
+fn run<const D: usize, const VISC: bool, const DIFF: bool>(
     pp: &PairParams<D>,
     nb: &Neighborhood<D>,
-    x: &[Vect<D>],
-    v: &[Vect<D>],
     rho: &[f64],
-    first: usize,
-    ac: &mut [Vect<D>],
-    dr: &mut [f64],
+    out: OutPtr,
+    x0: usize,
+    x1: usize,
 ) -> u64 {
-    let table = &pp.table;
-    let s2 = pp.s2;
-    let h = pp.h;
-    let eta2 = 0.01 * h * h;
-    let mass = pp.mass;
-    let visc_scale = monaghan1992_viscosity::scale(mass, pp.alpha, pp.c0);
-    let diff_scale = molteni2009_diffusion::scale(pp.delta, h, pp.c0);
-    let px: [&[f64]; D] = std::array::from_fn(|k| nb.comp(k));
-    let pvel: [&[f64]; D] = std::array::from_fn(|k| nb.comp(D + k));
-    let pvol = nb.comp(2 * D);
-    let ppv = nb.comp(2 * D + 1);
-    let prho = if VISC || DIFF {
-        nb.comp(2 * D + 2)
-    } else {
-        &[]
+    let mut k = Portable::<D, VISC, DIFF> {
+        pp,
+        nb,
+        rho,
+        out: out.0,
+        stride: nb.stride,
+        order: nb.grid.order_padded(),
+        nf: nb.nf as u32,
+        visc_scale_mass: pp.mass * monaghan1992_viscosity::scale(pp.mass, pp.alpha, pp.c0),
+        diff_scale: molteni2009_diffusion::scale(pp.delta, pp.h, pp.c0),
+        eta2: 0.01 * pp.h * pp.h,
     };
-    let mut pairs = 0u64;
-    for (k, (a, d)) in ac.iter_mut().zip(dr.iter_mut()).enumerate() {
-        let i = first + k;
-        let xi = x[i];
-        let vi = v[i];
-        let rhoi = rho[i];
-        let pi = pp.eos.pressure(rhoi);
-        let mut sa = [[0.0f64; LANES]; D];
-        let mut sd = [0.0f64; LANES];
-        let mut sv = [[0.0f64; LANES]; D];
-        let mut sdiff = [0.0f64; LANES];
-        let mut cnt = [0u64; LANES];
-        let (ranges, nr) = nb.grid.ranges(&xi);
-        for &(a, b) in &ranges[..nr] {
-            let mut j = a;
-            while j < b {
-                let mut dx = [[0.0f64; LANES]; D];
-                let mut r2 = [0.0f64; LANES];
-                for kk in 0..D {
-                    let xs = &px[kk][j..j + LANES];
-                    for l in 0..LANES {
-                        dx[kk][l] = xi[kk] - xs[l];
-                        r2[l] += dx[kk][l] * dx[kk][l];
-                    }
-                }
-                let mut f = [0.0f64; LANES];
-                for l in 0..LANES {
-                    let valid = j + l < b;
-                    let fl = table.eval(r2[l]);
-                    f[l] = if valid { fl } else { 0.0 };
-                    cnt[l] += (valid & (r2[l] < s2)) as u64;
-                }
-                let vol = &pvol[j..j + LANES];
-                let pv = &ppv[j..j + LANES];
-                let mut dvdx = [0.0f64; LANES];
-                let mut dv = [[0.0f64; LANES]; D];
-                for kk in 0..D {
-                    let vs = &pvel[kk][j..j + LANES];
-                    for l in 0..LANES {
-                        dv[kk][l] = vi[kk] - vs[l];
-                        dvdx[l] += dv[kk][l] * dx[kk][l];
-                    }
-                }
-                let mut coef = [0.0f64; LANES];
-                for l in 0..LANES {
-                    coef[l] = f[l] * (pi * vol[l] + pv[l]);
-                    sd[l] += dvdx[l] * f[l] * vol[l];
-                }
-                if VISC {
-                    for l in 0..LANES {
-                        let rhoj = prho[j + l];
-                        let mu = h * dvdx[l].min(0.0) / ((r2[l] + eta2) * (rhoi + rhoj));
-                        let cv = f[l] * mu;
-                        for kk in 0..D {
-                            sv[kk][l] += cv * dx[kk][l];
-                        }
-                    }
-                }
-                if DIFF {
-                    for l in 0..LANES {
-                        let rhoj = mass / vol[l];
-                        sdiff[l] += molteni2009_diffusion::pair(rhoi, rhoj, f[l], vol[l]);
-                    }
-                }
-                for kk in 0..D {
-                    for l in 0..LANES {
-                        sa[kk][l] += coef[l] * dx[kk][l];
-                    }
-                }
-                j += LANES;
+    drive(&mut k, &nb.grid, nb.nf as u32, x0, x1)
+}
+
+/// The portable pair loop (any D), LANES candidates at a time.
+struct Portable<'a, const D: usize, const VISC: bool, const DIFF: bool> {
+    pp: &'a PairParams<D>,
+    nb: &'a Neighborhood<D>,
+    rho: &'a [f64],
+    out: *mut f64,
+    stride: usize,
+    order: &'a [u32],
+    nf: u32,
+    /// mass times the viscous scale
+    visc_scale_mass: f64,
+    diff_scale: f64,
+    eta2: f64,
+}
+
+struct PortablePass<const D: usize> {
+    i: usize,
+    x: [f64; D],
+    v: [f64; D],
+    p: f64,
+    vol: f64,
+    rho: f64,
+    sa: [[f64; LANES]; D],
+    sc: [f64; LANES],
+}
+
+#[allow(clippy::needless_range_loop)]
+impl<const D: usize, const VISC: bool, const DIFF: bool> PairRows for Portable<'_, D, VISC, DIFF> {
+    type Pass = PortablePass<D>;
+
+    #[inline(always)]
+    fn zero(&mut self, a: usize, b: usize) {
+        for c in 0..=D {
+            for s in a..b {
+                // SAFETY: s < stride; slots a..b belong to this chunk.
+                unsafe { *self.out.add(c * self.stride + s) = 0.0 };
             }
         }
-        let hsum = |s: &[f64; LANES]| (s[0] + s[1]) + (s[2] + s[3]);
-        let mut ai = pp.gravity;
-        for kk in 0..D {
-            ai[kk] -= hsum(&sa[kk]) / rhoi;
-            if VISC {
-                ai[kk] += hsum(&sv[kk]) * visc_scale;
-            }
-        }
-        let mut di = rhoi * hsum(&sd);
-        if DIFF {
-            di += diff_scale * hsum(&sdiff);
-        }
-        *a = ai;
-        *d = di;
-        pairs += (cnt.iter().sum::<u64>()).saturating_sub(1);
     }
-    pairs
+
+    #[inline(always)]
+    fn begin(&self, i: usize, own: bool) -> PortablePass<D> {
+        let nb = self.nb;
+        let rho = if VISC || DIFF {
+            nb.comp(2 * D + 2)[i]
+        } else if own {
+            self.rho[self.order[i] as usize]
+        } else {
+            f64::NAN
+        };
+        PortablePass {
+            i,
+            x: std::array::from_fn(|k| nb.comp(k)[i]),
+            v: std::array::from_fn(|k| nb.comp(D + k)[i]),
+            p: nb.comp(2 * D + 1)[i],
+            vol: nb.comp(2 * D)[i],
+            rho,
+            sa: [[0.0; LANES]; D],
+            sc: [0.0; LANES],
+        }
+    }
+
+    #[inline(always)]
+    fn row(
+        &mut self,
+        p: &mut PortablePass<D>,
+        a: usize,
+        b: usize,
+        own: bool,
+        scatter: bool,
+    ) -> u64 {
+        let nb = self.nb;
+        let table = &self.pp.table;
+        let s2 = self.pp.s2;
+        let h = self.pp.h;
+        let pvol = nb.comp(2 * D);
+        let pp_ = nb.comp(2 * D + 1);
+        let mut cnt = 0u64;
+        let mut j = a;
+        while j < b {
+            let mut dx = [[0.0f64; LANES]; D];
+            let mut r2 = [0.0f64; LANES];
+            for kk in 0..D {
+                let xs = &nb.comp(kk)[j..j + LANES];
+                for l in 0..LANES {
+                    dx[kk][l] = p.x[kk] - xs[l];
+                    r2[l] = dx[kk][l].mul_add(dx[kk][l], r2[l]);
+                }
+            }
+            let mut inside = [false; LANES];
+            for l in 0..LANES {
+                inside[l] = j + l < b && r2[l] < s2;
+            }
+            if !inside.iter().any(|&t| t) {
+                j += LANES;
+                continue;
+            }
+            for l in 0..LANES {
+                if !inside[l] {
+                    continue;
+                }
+                let s = j + l;
+                let f = table.eval(r2[l]);
+                // w = F vol_i vol_j: the pair's common factor, the same on both sides
+                let w = (f * pvol[s]) * p.vol;
+                let mut q = w * (p.p + pp_[s]);
+                let mut dvdx = 0.0;
+                for kk in 0..D {
+                    dvdx = (p.v[kk] - nb.comp(D + kk)[s]).mul_add(dx[kk][l], dvdx);
+                }
+                let rhoj = if VISC || DIFF {
+                    nb.comp(2 * D + 2)[s]
+                } else {
+                    0.0
+                };
+                if VISC {
+                    let mu = h * dvdx.min(0.0) / ((r2[l] + self.eta2) * (p.rho + rhoj));
+                    q = (-(f * mu)).mul_add(self.visc_scale_mass, q);
+                }
+                let d = if DIFF {
+                    self.diff_scale * (rhoj - p.rho)
+                } else {
+                    0.0
+                };
+                if own {
+                    for kk in 0..D {
+                        p.sa[kk][l] = q.mul_add(dx[kk][l], p.sa[kk][l]);
+                    }
+                    p.sc[l] = if DIFF {
+                        w.mul_add(p.rho.mul_add(dvdx, d), p.sc[l])
+                    } else {
+                        w.mul_add(dvdx, p.sc[l])
+                    };
+                    cnt += 1;
+                }
+                if scatter {
+                    let c = if DIFF {
+                        w * rhoj.mul_add(dvdx, -d)
+                    } else {
+                        w * dvdx
+                    };
+                    // SAFETY: s is a slot of this chunk (scatter is set only for them).
+                    unsafe {
+                        for kk in 0..D {
+                            let o = self.out.add(kk * self.stride + s);
+                            *o = (-q).mul_add(dx[kk][l], *o);
+                        }
+                        let o = self.out.add(D * self.stride + s);
+                        *o += c;
+                    }
+                    cnt += (self.order[s] < self.nf) as u64;
+                }
+            }
+            j += LANES;
+        }
+        cnt
+    }
+
+    #[inline(always)]
+    fn finish(&mut self, p: PortablePass<D>) {
+        let hsum = |s: &[f64; LANES]| (s[0] + s[1]) + (s[2] + s[3]);
+        let i = p.i;
+        let inv_mass = 1.0 / self.pp.mass;
+        // SAFETY: i is an owned slot of this chunk.
+        unsafe {
+            for kk in 0..D {
+                let o = self.out.add(kk * self.stride + i);
+                let m = *o + hsum(&p.sa[kk]);
+                *o = self.pp.gravity[kk] - m * inv_mass;
+            }
+            let o = self.out.add(D * self.stride + i);
+            let c = *o + hsum(&p.sc);
+            *o = if DIFF { c / p.vol } else { c * p.rho / p.vol };
+        }
+    }
 }
