@@ -122,13 +122,17 @@ impl<const D: usize> Grid<D> {
             let this = &*self;
             keys.par_iter_mut()
                 .enumerate()
-                .with_min_len(4096)
+                .with_min_len(1024)
                 .for_each(|(i, k)| *k = this.cell_of(&pos(i)) as u32);
         }
         self.keys = keys;
         self.start.iter_mut().for_each(|s| *s = 0);
-        for &k in &self.keys {
-            self.start[k as usize + 1] += 1;
+        // counting sort by runs of equal keys: the input is mostly in cell order (the
+        // particle arrays are reordered by cell), and counting a run in a register avoids
+        // a chain of increments of one counter in memory
+        {
+            let start = &mut self.start;
+            for_each_run(&self.keys, |k, i, j| start[k + 1] += (j - i) as u32);
         }
         for c in 0..nc {
             self.start[c + 1] += self.start[c];
@@ -137,10 +141,15 @@ impl<const D: usize> Grid<D> {
         crate::terms::reserve_with_headroom(&mut self.order, n + ORDER_PADDING);
         self.order.resize(n, 0);
         // place, using `start` as running cursors, then restore
-        for (i, &k) in self.keys.iter().enumerate() {
-            let s = &mut self.start[k as usize];
-            self.order[*s as usize] = i as u32;
-            *s += 1;
+        {
+            let (start, order) = (&mut self.start, &mut self.order);
+            for_each_run(&self.keys, |k, i, j| {
+                let s = start[k] as usize;
+                for (o, t) in order[s..s + (j - i)].iter_mut().zip(i..j) {
+                    *o = t as u32;
+                }
+                start[k] += (j - i) as u32;
+            });
         }
         for c in (1..=nc).rev() {
             self.start[c] = self.start[c - 1];
@@ -232,6 +241,21 @@ impl<const D: usize> Grid<D> {
             let b = self.start[base + 2] as usize;
             f(a, b);
         }
+    }
+}
+
+/// Calls f(key, i, j) for each maximal run keys[i..j] of equal keys, in order.
+#[inline]
+fn for_each_run(keys: &[u32], mut f: impl FnMut(usize, usize, usize)) {
+    let mut i = 0;
+    while i < keys.len() {
+        let k = keys[i];
+        let mut j = i + 1;
+        while j < keys.len() && keys[j] == k {
+            j += 1;
+        }
+        f(k as usize, i, j);
+        i = j;
     }
 }
 

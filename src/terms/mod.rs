@@ -188,10 +188,23 @@ impl<const D: usize> Neighborhood<D> {
         const GCHUNK: usize = 2048;
         let nchunks = x.len().div_ceil(GCHUNK);
         let range = |c: usize| c * GCHUNK..((c + 1) * GCHUNK).min(x.len());
-        let counts: Vec<usize> = (0..nchunks)
+        // the particles with ghosts (near a wall), and their ghost counts, by chunk
+        let near: Vec<(Vec<u32>, usize)> = (0..nchunks)
             .into_par_iter()
-            .map(|c| range(c).map(|i| walls.ghost_count(&x[i])).sum())
+            .map(|c| {
+                let mut idx = Vec::new();
+                let mut count = 0;
+                for i in range(c) {
+                    let g = walls.ghost_count(&x[i]);
+                    if g > 0 {
+                        idx.push(i as u32);
+                        count += g;
+                    }
+                }
+                (idx, count)
+            })
             .collect();
+        let counts: Vec<usize> = near.iter().map(|n| n.1).collect();
         let total: usize = counts.iter().sum();
         let zero = Source {
             x: Vect::zeros(),
@@ -216,7 +229,8 @@ impl<const D: usize> Neighborhood<D> {
             }
             gs.into_par_iter().enumerate().for_each(|(c, (g, gid))| {
                 let mut k = 0;
-                for i in range(c) {
+                for &i in &near[c].0 {
+                    let i = i as usize;
                     walls.ghosts_of(&x[i], &v[i], rho[i], id[i], mass, eos, |s, sid| {
                         g[k] = s;
                         gid[k] = sid;
@@ -274,61 +288,69 @@ impl<const D: usize> Neighborhood<D> {
         reserve_with_headroom(&mut self.data, stride * ncomp);
         self.data.resize(stride * ncomp, 0.0);
         let order = self.grid.order();
-        self.data
-            .par_chunks_mut(stride)
-            .enumerate()
-            .for_each(|(c, out)| {
-                for (s, &k) in order.iter().enumerate() {
-                    let k = k as usize;
-                    out[s] = if k < nf {
-                        match c {
-                            c if c < D => x[k][c],
-                            c if c < 2 * D => v[k][c - D],
-                            c if c == 2 * D => mass / rho[k],
-                            c if c == 2 * D + 1 => eos.pressure(rho[k]),
-                            _ => rho[k],
-                        }
-                    } else if k < nf + nh {
-                        let r = halo.rho[k - nf];
-                        match c {
-                            c if c < D => halo.x[k - nf][c],
-                            c if c < 2 * D => halo.v[k - nf][c - D],
-                            c if c == 2 * D => mass / r,
-                            c if c == 2 * D + 1 => eos.pressure(r),
-                            _ => r,
-                        }
-                    } else {
-                        let g = &ghosts[k - nf - nh];
-                        match c {
-                            c if c < D => g.x[c],
-                            c if c < 2 * D => g.v[c - D],
-                            c if c == 2 * D => g.vol,
-                            c if c == 2 * D + 1 => g.p,
-                            _ => g.rho,
-                        }
-                    };
-                }
-                // padding: finite, unit volume (masked lanes then contribute exact zeros)
-                let pad = if c == 2 * D { 1.0 } else { 0.0 };
-                out[n..].iter_mut().for_each(|o| *o = pad);
-            });
         self.nf = nf;
         self.slot_of.clear();
         reserve_with_headroom(&mut self.slot_of, nf);
         self.slot_of.resize(nf, 0);
-        {
-            let so = SlotPtr(self.slot_of.as_mut_ptr());
-            order
-                .par_iter()
-                .enumerate()
-                .with_min_len(4096)
-                .for_each(|(s, &k)| {
-                    if (k as usize) < nf {
-                        // SAFETY: `order` is a permutation, so each owned index is written once.
-                        unsafe { so.write(k as usize, s as u32) };
+        // one pass over the slots, in parallel blocks, writing every component of a slot
+        // (and each owned particle's slot index)
+        const PACK: usize = 2048;
+        let dp = DataPtr(self.data.as_mut_ptr());
+        let so = SlotPtr(self.slot_of.as_mut_ptr());
+        let with_rho = self.with_rho;
+        (0..n.div_ceil(PACK)).into_par_iter().for_each(|b| {
+            let first = b * PACK;
+            for (s, &k) in order[first..((b + 1) * PACK).min(n)].iter().enumerate() {
+                let (s, k) = (first + s, k as usize);
+                let (xs, vs, vol, p, r) = if k < nf {
+                    // SAFETY: `order` is a permutation, so each owned index is written once.
+                    unsafe { so.write(k, s as u32) };
+                    let r = rho[k];
+                    (x[k], v[k], mass / r, eos.pressure(r), r)
+                } else if k < nf + nh {
+                    let r = halo.rho[k - nf];
+                    (halo.x[k - nf], halo.v[k - nf], mass / r, eos.pressure(r), r)
+                } else {
+                    let g = &ghosts[k - nf - nh];
+                    (g.x, g.v, g.vol, g.p, g.rho)
+                };
+                // SAFETY: slot s < n < stride, components < ncomp: inside `data`; each slot
+                // is written by one block only.
+                unsafe {
+                    for c in 0..D {
+                        dp.write(c * stride + s, xs[c]);
+                        dp.write((D + c) * stride + s, vs[c]);
                     }
-                });
+                    dp.write(2 * D * stride + s, vol);
+                    dp.write((2 * D + 1) * stride + s, p);
+                    if with_rho {
+                        dp.write((2 * D + 2) * stride + s, r);
+                    }
+                }
+            }
+        });
+        // padding: finite, unit volume (masked lanes then contribute exact zeros)
+        for c in 0..ncomp {
+            let pad = if c == 2 * D { 1.0 } else { 0.0 };
+            self.data[c * stride + n..(c + 1) * stride]
+                .iter_mut()
+                .for_each(|o| *o = pad);
         }
+    }
+}
+
+#[derive(Clone, Copy)]
+struct DataPtr(*mut f64);
+// SAFETY: used only to write distinct entries of the packed data from parallel tasks.
+unsafe impl Send for DataPtr {}
+unsafe impl Sync for DataPtr {}
+
+impl DataPtr {
+    /// # Safety
+    /// k in bounds, and no other task writes entry k.
+    #[inline(always)]
+    unsafe fn write(self, k: usize, v: f64) {
+        unsafe { *self.0.add(k) = v };
     }
 }
 
@@ -341,6 +363,7 @@ unsafe impl Sync for SlotPtr {}
 impl SlotPtr {
     /// # Safety
     /// k in bounds, and no other task writes entry k.
+    #[inline(always)]
     unsafe fn write(self, k: usize, v: u32) {
         unsafe { *self.0.add(k) = v };
     }
