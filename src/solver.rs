@@ -360,7 +360,7 @@ impl<const D: usize> Solver<D> {
 
     /// Sorts the particle arrays by (cell, id) for memory locality. The pair loop's output
     /// buffer serves as scratch (it is recomputed by the next evaluation), so the transient
-    /// memory is 16 bytes per particle.
+    /// memory is 8 bytes per particle (the permutation and the cell keys).
     fn reorder(&mut self) {
         let perm: Vec<u32> = {
             let nb = self.nb.borrow();
@@ -403,9 +403,10 @@ impl<const D: usize> Solver<D> {
         if self.verlet_prev_valid {
             permute(&mut self.w.rho, sr, &perm);
         }
-        drop(nb);
-        let mut ids = vec![0u64; n];
-        permute(&mut self.ids, &mut ids, &perm);
+        // SAFETY: u64 and f64 have the same size and alignment; the slice holds D * n >= n.
+        let si: &mut [u64] =
+            unsafe { std::slice::from_raw_parts_mut(scratch.as_mut_ptr() as *mut u64, n) };
+        permute(&mut self.ids, si, &perm);
     }
 
     /// One force evaluation at the current state (`work == false`) or the work state.
