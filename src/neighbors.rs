@@ -193,17 +193,6 @@ impl<const D: usize> Grid<D> {
         self.len = n;
     }
 
-    /// Takes the cell-key buffer, dead after `build` (its memory serves the caller until
-    /// it is given back with `give_keys`; `build` allocates one if it was not).
-    pub fn take_keys(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.keys)
-    }
-
-    /// Gives back a buffer for the cell keys of the next `build`.
-    pub fn give_keys(&mut self, keys: Vec<u32>) {
-        self.keys = keys;
-    }
-
     /// Input index of each sorted slot.
     pub fn order(&self) -> &[u32] {
         &self.order[..self.len]

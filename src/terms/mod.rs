@@ -259,8 +259,6 @@ impl<const D: usize> Neighborhood<D> {
         let ng = self.ghosts.len();
         let ghosts = &self.ghosts;
         let ghost_id = &self.ghost_id;
-        // the slot indices live in the grid's key buffer, dead after binning
-        self.grid.give_keys(std::mem::take(&mut self.slot_of));
         self.grid.build(
             nf + nh + ng,
             |k| {
@@ -290,8 +288,9 @@ impl<const D: usize> Neighborhood<D> {
         reserve_with_headroom(&mut self.data, stride * ncomp);
         self.data.resize(stride * ncomp, 0.0);
         self.nf = nf;
-        self.slot_of = self.grid.take_keys();
-        self.slot_of.truncate(nf);
+        self.slot_of.clear();
+        reserve_with_headroom(&mut self.slot_of, nf);
+        self.slot_of.resize(nf, 0);
         let order = self.grid.order();
         // one pass over the slots, in parallel blocks, writing every component of a slot
         // (and each owned particle's slot index)
