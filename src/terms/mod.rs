@@ -295,8 +295,8 @@ impl<const D: usize> Neighborhood<D> {
         // one pass over the slots, in parallel blocks, writing every component of a slot
         // (and each owned particle's slot index)
         const PACK: usize = 2048;
-        let dp = DataPtr(self.data.as_mut_ptr());
-        let so = SlotPtr(self.slot_of.as_mut_ptr());
+        let dp = SyncPtr(self.data.as_mut_ptr());
+        let so = SyncPtr(self.slot_of.as_mut_ptr());
         let with_rho = self.with_rho;
         (0..n.div_ceil(PACK)).into_par_iter().for_each(|b| {
             let first = b * PACK;
@@ -339,32 +339,25 @@ impl<const D: usize> Neighborhood<D> {
     }
 }
 
-#[derive(Clone, Copy)]
-struct DataPtr(*mut f64);
-// SAFETY: used only to write distinct entries of the packed data from parallel tasks.
-unsafe impl Send for DataPtr {}
-unsafe impl Sync for DataPtr {}
+/// A raw pointer that parallel tasks share to write disjoint entries of one buffer (the
+/// packed data, the slot indices, the pair loop's accumulators).
+pub struct SyncPtr<T>(pub *mut T);
 
-impl DataPtr {
-    /// # Safety
-    /// k in bounds, and no other task writes entry k.
-    #[inline(always)]
-    unsafe fn write(self, k: usize, v: f64) {
-        unsafe { *self.0.add(k) = v };
+impl<T> Clone for SyncPtr<T> {
+    fn clone(&self) -> Self {
+        *self
     }
 }
+impl<T> Copy for SyncPtr<T> {}
+// SAFETY: every user writes only entries that no other task touches (see each use).
+unsafe impl<T> Send for SyncPtr<T> {}
+unsafe impl<T> Sync for SyncPtr<T> {}
 
-#[derive(Clone, Copy)]
-struct SlotPtr(*mut u32);
-// SAFETY: used only to write distinct entries of `slot_of` from parallel tasks.
-unsafe impl Send for SlotPtr {}
-unsafe impl Sync for SlotPtr {}
-
-impl SlotPtr {
+impl<T> SyncPtr<T> {
     /// # Safety
-    /// k in bounds, and no other task writes entry k.
+    /// k in bounds, and no other task touches entry k.
     #[inline(always)]
-    unsafe fn write(self, k: usize, v: u32) {
+    unsafe fn write(self, k: usize, v: T) {
         unsafe { *self.0.add(k) = v };
     }
 }
@@ -430,12 +423,9 @@ pub trait PairRows {
     fn finish(&mut self, p: Self::Pass);
 }
 
-/// Raw, shareable view of the derivative buffer: chunks write disjoint slot ranges.
-#[derive(Clone, Copy)]
-pub struct OutPtr(pub *mut f64);
-// SAFETY: every chunk of `forces` writes only the slots of its own columns.
-unsafe impl Send for OutPtr {}
-unsafe impl Sync for OutPtr {}
+/// Raw, shareable view of the derivative buffer: every chunk of `forces` writes only the
+/// slots of its own columns.
+pub type OutPtr = SyncPtr<f64>;
 
 /// The symmetric pair loop over the columns X0..X1 of the grid (axis 0), run by one task.
 ///
@@ -562,7 +552,7 @@ fn forces<const D: usize, const VISC: bool, const DIFF: bool, const AVX: bool>(
         } else {
             chunks(&nb.grid, lo, hi + 1, threads)
         };
-        let ptr = OutPtr(out.as_mut_ptr());
+        let ptr: OutPtr = SyncPtr(out.as_mut_ptr());
         plan.par_iter()
             .map(|&(x0, x1)| {
                 #[cfg(target_arch = "x86_64")]
