@@ -6,6 +6,7 @@
  * SCENE.toml is scenes/dam_break.toml (5000 particles, probes p1, front, eta).
  */
 #include "houle.h"
+#include "read_file.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -33,29 +34,6 @@ static int checks = 0;
             ++failures;                                                                     \
         }                                                                                   \
     } while (0)
-
-static char *read_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    char *text;
-    long len;
-    if (f == NULL) {
-        return NULL;
-    }
-    fseek(f, 0, SEEK_END);
-    len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    text = (char *)malloc((size_t)len + 1);
-    if (text != NULL && fread(text, 1, (size_t)len, f) != (size_t)len) {
-        free(text);
-        text = NULL;
-    }
-    if (text != NULL) {
-        text[len] = '\0';
-    }
-    fclose(f);
-    return text;
-}
 
 int main(int argc, char **argv)
 {

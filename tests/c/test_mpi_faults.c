@@ -37,6 +37,7 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include "houle.h"
+#include "read_file.h"
 
 #include <mpi.h>
 
@@ -129,29 +130,6 @@ static int same_message_on_all_ranks(void)
     memset(msg, 0, sizeof msg);
     strncpy(msg, houle_last_error_message(), sizeof msg - 1);
     return same_on_all_ranks(msg, (int)sizeof msg);
-}
-
-static char *read_file(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    char *text;
-    long len;
-    if (f == NULL) {
-        return NULL;
-    }
-    fseek(f, 0, SEEK_END);
-    len = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    text = (char *)malloc((size_t)len + 1);
-    if (text != NULL && fread(text, 1, (size_t)len, f) != (size_t)len) {
-        free(text);
-        text = NULL;
-    }
-    if (text != NULL) {
-        text[len] = '\0';
-    }
-    fclose(f);
-    return text;
 }
 
 static int write_file(const char *path, const char *text)
