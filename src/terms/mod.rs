@@ -546,12 +546,8 @@ fn forces<const D: usize, const VISC: bool, const DIFF: bool, const AVX: bool>(
                 (c, c)
             })
             .reduce(|| (usize::MAX, 0), |a, b| (a.0.min(b.0), a.1.max(b.1)));
-        let threads = rayon::current_num_threads();
-        let plan = if threads == 1 {
-            vec![(lo, hi + 1)]
-        } else {
-            chunks(&nb.grid, lo, hi + 1, threads)
-        };
+        // one chunk per thread (one chunk: no column passed twice)
+        let plan = chunks(&nb.grid, lo, hi + 1, rayon::current_num_threads());
         let ptr: OutPtr = SyncPtr(out.as_mut_ptr());
         plan.par_iter()
             .map(|&(x0, x1)| {
