@@ -600,6 +600,35 @@ houle_status houle_warning_count(const houle_sim *sim, int32_t *n);
 houle_status houle_warning_message(const houle_sim *sim, int32_t index, char *buf, int64_t len);
 
 /**
+ * Sets the piston of a scene with `[wavemaker] motion = "host"` for the next step: it
+ * stands at `displacement` (m, from its rest position) at the current time and moves at
+ * `velocity` (m/s) through the next step (its stage positions follow from it). Call it
+ * before each step: a step without one fails with HOULE_ERR_INVALID_ARGUMENT, state
+ * unchanged. Errors, with the state unchanged: HOULE_ERR_NULL_ARGUMENT,
+ * HOULE_ERR_INVALID_ARGUMENT (a scene without a wavemaker or whose motion is not "host",
+ * a NaN or infinite value, a piston behind the tank's left end or at or past the first
+ * particle; on an MPI simulation, values that differ between ranks — every rank gets the
+ * error), HOULE_ERR_PANIC. Collective on an MPI simulation (the same values on every
+ * rank).
+ *
+ * # Safety
+ * `sim` is NULL or a live handle not used by another thread.
+ */
+houle_status houle_set_wavemaker(houle_sim *sim, double displacement, double velocity);
+
+/**
+ * Reads the piston's displacement (m, from rest) and velocity (m/s) at the current time,
+ * for any motion (for "host": the values set for the next step, or where the last step
+ * left it). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (a scene without
+ * a wavemaker; the outputs are then untouched), HOULE_ERR_PANIC. Not collective.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `displacement` and `velocity` are NULL or point to a
+ * writable double each.
+ */
+houle_status houle_get_wavemaker(const houle_sim *sim, double *displacement, double *velocity);
+
+/**
  * Writes the number of warnings of the simulation to `*n` (0 when there are none).
  * Not collective (every rank has the same warnings).
  *
@@ -619,6 +648,35 @@ houle_status houle_warning_count(const houle_sim *sim, int32_t *n);
  * `sim` is NULL or a live handle; `buf` is NULL or holds `len` writable bytes.
  */
 houle_status houle_warning_message(const houle_sim *sim, int32_t index, char *buf, int64_t len);
+
+/**
+ * Sets the piston of a scene with `[wavemaker] motion = "host"` for the next step: it
+ * stands at `displacement` (m, from its rest position) at the current time and moves at
+ * `velocity` (m/s) through the next step (its stage positions follow from it). Call it
+ * before each step: a step without one fails with HOULE_ERR_INVALID_ARGUMENT, state
+ * unchanged. Errors, with the state unchanged: HOULE_ERR_NULL_ARGUMENT,
+ * HOULE_ERR_INVALID_ARGUMENT (a scene without a wavemaker or whose motion is not "host",
+ * a NaN or infinite value, a piston behind the tank's left end or at or past the first
+ * particle; on an MPI simulation, values that differ between ranks — every rank gets the
+ * error), HOULE_ERR_PANIC. Collective on an MPI simulation (the same values on every
+ * rank).
+ *
+ * # Safety
+ * `sim` is NULL or a live handle not used by another thread.
+ */
+houle_status houle_set_wavemaker(houle_sim *sim, double displacement, double velocity);
+
+/**
+ * Reads the piston's displacement (m, from rest) and velocity (m/s) at the current time,
+ * for any motion (for "host": the values set for the next step, or where the last step
+ * left it). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (a scene without
+ * a wavemaker; the outputs are then untouched), HOULE_ERR_PANIC. Not collective.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `displacement` and `velocity` are NULL or point to a
+ * writable double each.
+ */
+houle_status houle_get_wavemaker(const houle_sim *sim, double *displacement, double *velocity);
 
 #ifdef __cplusplus
 }  // extern "C"

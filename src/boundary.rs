@@ -4,6 +4,10 @@
 //! across it, with its normal velocity reversed; a particle near two (three) walls is also
 //! mirrored across both (all three) — the corner ghosts. Ghosts are rebuilt from the current
 //! positions at every force evaluation.
+//!
+//! With a wavemaker the left wall is a moving piston at x = X(t) with velocity U(t): its
+//! ghosts are mirrored about the plane where it stands at the evaluation's time, with the
+//! normal velocity reflected about U (u_ghost,x = 2U − u_x).
 
 use crate::eos::Tait;
 use crate::neighbors::Vect;
@@ -37,11 +41,15 @@ pub struct Walls<const D: usize> {
     pub support: f64,
     pub ghost_pressure: GhostPressure,
     pub gravity: Vect<D>,
+    /// The index in `walls` of the moving piston (the left wall of a scene with a
+    /// wavemaker), and its velocity (m/s).
+    pub piston: Option<usize>,
+    pub piston_u: f64,
 }
 
 impl<const D: usize> Walls<D> {
     pub fn from_scene(scene: &Scene, support: f64) -> Walls<D> {
-        let walls = scene
+        let walls: Vec<Wall> = scene
             .tank
             .walls
             .iter()
@@ -59,22 +67,48 @@ impl<const D: usize> Walls<D> {
                 }
             })
             .collect();
+        let piston = scene
+            .wavemaker
+            .as_ref()
+            .and_then(|_| walls.iter().position(|w: &Wall| w.axis == 0 && !w.max_side));
         Walls {
             walls,
             support,
             ghost_pressure: scene.numerics.ghost_pressure,
             gravity: Vect::<D>::from_fn(|k, _| scene.fluid.gravity[k]),
+            piston,
+            piston_u: 0.0,
+        }
+    }
+
+    /// Moves the piston to x with velocity u (no effect without one).
+    pub fn set_piston(&mut self, x: f64, u: f64) {
+        if let Some(p) = self.piston {
+            self.walls[p].pos = x;
+            self.piston_u = u;
+        }
+    }
+
+    /// The normal velocity of a ghost mirrored across wall `w`: reversed on a fixed wall,
+    /// reflected about the piston's velocity on the piston.
+    #[inline(always)]
+    fn mirrored_velocity(&self, w: usize, un: f64) -> f64 {
+        if self.piston == Some(w) {
+            2.0 * self.piston_u - un
+        } else {
+            -un
         }
     }
 
     /// Keeps a particle inside the slip walls: one that ended a step beyond a wall is
-    /// reflected back across it with its normal velocity reversed (an elastic bounce). With
+    /// reflected back across it with its normal velocity reversed (an elastic bounce; on
+    /// the piston, reflected about the piston's velocity). With
     /// the ghosts' repulsion this is rare (a fast jet hitting a wall at low pressure), but
     /// a particle left beyond a wall would put its own ghost inside the fluid.
     #[inline]
     pub fn reflect(&self, x: &mut Vect<D>, v: &mut Vect<D>) -> bool {
         let mut hit = false;
-        for wall in &self.walls {
+        for (w, wall) in self.walls.iter().enumerate() {
             let a = wall.axis;
             let beyond = if wall.max_side {
                 x[a] > wall.pos
@@ -83,7 +117,7 @@ impl<const D: usize> Walls<D> {
             };
             if beyond {
                 x[a] = 2.0 * wall.pos - x[a];
-                v[a] = -v[a];
+                v[a] = self.mirrored_velocity(w, v[a]);
                 hit = true;
             }
         }
@@ -161,7 +195,7 @@ impl<const D: usize> Walls<D> {
                 if subset & (1 << b) != 0 {
                     let wall = self.walls[w];
                     gx[wall.axis] = 2.0 * wall.pos - gx[wall.axis];
-                    gv[wall.axis] = -gv[wall.axis];
+                    gv[wall.axis] = self.mirrored_velocity(w, gv[wall.axis]);
                     mask |= 1 << w;
                 }
             }

@@ -8,6 +8,7 @@ pub mod analysis;
 pub mod boundary;
 pub mod capi;
 pub mod checkpoint;
+pub mod damping;
 pub mod eos;
 pub mod error;
 pub mod kernel;
@@ -22,6 +23,7 @@ pub mod simulation;
 pub mod solver;
 pub mod terms;
 pub mod vtk;
+pub mod wavemaker;
 
 pub use error::{HouleError, Result};
 pub use scene::Scene;

@@ -128,6 +128,18 @@ impl Simulation {
         dispatch!(self, s => s.set_velocities(uv))
     }
 
+    /// The piston's displacement from rest (m) and velocity (m/s) now, or None without a
+    /// wavemaker.
+    pub fn wavemaker_motion(&self) -> Option<(f64, f64)> {
+        dispatch!(self, s => s.wavemaker_motion())
+    }
+
+    /// Sets the host-driven paddle for the next step (`motion = "host"`; collective); see
+    /// `Solver::set_wavemaker`.
+    pub fn set_wavemaker(&mut self, displacement: f64, velocity: f64) -> Result<()> {
+        dispatch!(self, s => s.set_wavemaker(displacement, velocity))
+    }
+
     /// Writes a checkpoint of the simulation to `path`, atomically (collective: rank 0
     /// writes every rank's particles; docs/EMBEDDING.md, "Checkpoint and restart").
     pub fn save(&self, path: impl AsRef<Path>) -> Result<()> {

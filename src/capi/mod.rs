@@ -18,6 +18,7 @@ mod checkpoint;
 mod ffi;
 mod host_fields;
 mod warnings;
+mod wavemaker;
 
 pub use checkpoint::{houle_load, houle_load_mpi, houle_save};
 pub use host_fields::houle_set_velocities;

@@ -167,7 +167,12 @@ impl<const D: usize> Solver<D> {
         mut ids: Vec<u64>,
         mut prev: Option<State<D>>,
     ) -> Result<Self> {
-        let warnings = crate::limits::warnings(&scene, scene.end_time);
+        let mut warnings = crate::limits::warnings(&scene, scene.end_time);
+        let wavemaker = crate::wavemaker::Wavemaker::from_scene(&scene)?;
+        let damping = crate::damping::Damping::from_scene(&scene, wavemaker.as_ref())?;
+        if let Some(w) = &wavemaker {
+            warnings.extend(w.warnings(&scene, scene.end_time));
+        }
         let (kernel, pp, force, dt_visc) = Self::pair_terms(&scene);
         let support = kernel.support();
         let (viscous, delta) = (pp.alpha > 0.0, pp.delta);
@@ -246,7 +251,10 @@ impl<const D: usize> Solver<D> {
             warnings,
             columns: scene.probe_columns(),
             scene,
+            wavemaker,
+            damping,
         };
+        solver.place_piston(0.0);
         if solver.scene.numerics.integrator == IntegratorKind::Rk4 {
             solver.accum = solver.s.clone();
         }

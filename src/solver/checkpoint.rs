@@ -127,6 +127,7 @@ impl<const D: usize> Solver<D> {
         let root = solver.comm.rank() == 0;
         let share = |v: u64| if root { v } else { 0 };
         solver.time = c.time;
+        solver.place_piston(c.time);
         solver.last_dt = c.last_dt;
         solver.stats = Stats {
             steps: c.counters[0],

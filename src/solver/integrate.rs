@@ -32,7 +32,7 @@ impl<const D: usize> Solver<D> {
     /// The seed's scheme: midpoint Runge–Kutta of order 2.
     pub(super) fn rk2(&mut self, dt: f64) {
         self.stage_from_s(0.5 * dt);
-        self.eval(true);
+        self.eval(true, self.time + 0.5 * dt);
         self.stage_in_place(dt);
         self.verlet_prev_valid = false;
     }
@@ -55,7 +55,7 @@ impl<const D: usize> Solver<D> {
         }
         self.stage_from_s(0.5 * dt);
         for (weight, c) in [(2.0, 0.5 * dt), (2.0, dt)] {
-            self.eval(true);
+            self.eval(true, self.time + 0.5 * dt);
             {
                 let nb = self.nb.borrow();
                 let (w, d) = (&self.w, nb.derivs());
@@ -68,7 +68,7 @@ impl<const D: usize> Solver<D> {
             }
             self.stage_in_place(c);
         }
-        self.eval(true);
+        self.eval(true, self.time + dt);
         let c = dt / 6.0;
         let nb = self.nb.borrow();
         let (s, d, a) = (&self.s, nb.derivs(), &self.accum);
@@ -85,7 +85,7 @@ impl<const D: usize> Solver<D> {
     /// Symplectic predictor–corrector (position Verlet, as in Monaghan 2005 / DualSPHysics).
     pub(super) fn symplectic(&mut self, dt: f64) {
         self.stage_from_s(0.5 * dt);
-        self.eval(true);
+        self.eval(true, self.time + 0.5 * dt);
         let nb = self.nb.borrow();
         let (s, d) = (&self.s, nb.derivs());
         let w = &mut self.w;

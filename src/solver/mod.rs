@@ -15,6 +15,7 @@ mod checkpoint;
 mod decomposition;
 mod integrate;
 mod probes;
+mod wave_channel;
 
 /// Smallest piece of a per-particle loop given to one rayon task (the loops are cheap per
 /// particle; smaller pieces cost more in scheduling than they save).
@@ -114,6 +115,9 @@ pub struct Solver<const D: usize> {
     warnings: Vec<String>,
     /// The probes' columns (Scene::probe_columns).
     columns: Vec<crate::scene::ProbeColumn>,
+    /// The piston wavemaker and the absorbing zone, when the scene has them.
+    wavemaker: Option<crate::wavemaker::Wavemaker>,
+    damping: Option<crate::damping::Damping>,
 }
 
 impl<const D: usize> Solver<D> {
@@ -262,8 +266,18 @@ impl<const D: usize> Solver<D> {
         permute(&mut self.ids, si, &perm);
     }
 
-    /// One force evaluation at the current state (`work == false`) or the work state.
-    fn eval(&mut self, work: bool) {
+    /// Puts the piston (if any) where it stands at time t.
+    fn place_piston(&mut self, t: f64) {
+        if let Some(wm) = &self.wavemaker {
+            let (x, u) = wm.motion_at(t);
+            self.walls.set_piston(wm.rest + x, u);
+        }
+    }
+
+    /// One force evaluation at the current state (`work == false`) or the work state, at
+    /// time t (where the piston stands).
+    fn eval(&mut self, work: bool, t: f64) {
+        self.place_piston(t);
         let st = if work { &self.w } else { &self.s };
         if self.comm.size() > 1 {
             if work || !self.halo_of_s.get() {
@@ -479,7 +493,17 @@ impl<const D: usize> Solver<D> {
         if ri > 0 && self.stats.steps > 0 && self.stats.steps.is_multiple_of(ri) {
             self.reorder();
         }
-        self.eval(false);
+        if let Some(wm) = &self.wavemaker
+            && wm.is_host()
+            && wm.host.is_none()
+        {
+            return Err(HouleError::InvalidArgument(format!(
+                "wavemaker.motion = \"host\": set the paddle (houle_set_wavemaker) before each \
+                 step; none set for the step from t = {} s (state unchanged)",
+                self.time
+            )));
+        }
+        self.eval(false, self.time);
         let (own, limit) = self.choose_dt();
         let dt = own.min(dt_max);
         let t_new = if dt_max.is_finite() && dt == dt_max {
@@ -501,6 +525,15 @@ impl<const D: usize> Solver<D> {
             IntegratorKind::Symplectic => self.symplectic(dt),
             IntegratorKind::Verlet => self.verlet(dt),
         }
+        self.place_piston(t_new);
+        if let Some(z) = self.damping {
+            self.w.update(|_, x, v, _| {
+                let f = z.factor(x[0], dt);
+                if f != 1.0 {
+                    *v *= f;
+                }
+            });
+        }
         if !self.walls.walls.is_empty() {
             let walls = &self.walls;
             let n = (self.w.x.par_iter_mut(), self.w.v.par_iter_mut())
@@ -510,11 +543,15 @@ impl<const D: usize> Solver<D> {
             self.stats.wall_reflections += n;
         }
         if let Err(e) = self.check(t_new) {
+            self.place_piston(self.time);
             self.failed = Some(e.clone());
             return Err(e);
         }
         std::mem::swap(&mut self.s, &mut self.w);
         self.time = t_new;
+        if let Some(wm) = self.wavemaker.as_mut() {
+            wm.step_done(t_new);
+        }
         self.last_dt = dt;
         self.stats.steps += 1;
         if self.comm.size() > 1 {

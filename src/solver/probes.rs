@@ -10,7 +10,11 @@ impl<const D: usize> Solver<D> {
     /// Values of the scene's probe columns (Scene::probe_columns) at the current time.
     pub fn probe_values(&self) -> Vec<f64> {
         let parallel = self.comm.size() > 1;
-        let needs_nb = self.scene.probe.iter().any(|p| p.kind != ProbeKind::Front);
+        let needs_nb = self
+            .scene
+            .probe
+            .iter()
+            .any(|p| !matches!(p.kind, ProbeKind::Front | ProbeKind::Wavemaker));
         if parallel && needs_nb && !self.halo_of_s.get() {
             self.refresh_halo(&self.s);
             self.halo_of_s.set(true);
@@ -39,12 +43,13 @@ impl<const D: usize> Solver<D> {
             .iter()
             .map(|c| {
                 let pt = Vect::<D>::from_fn(|k, _| c.point[k]);
-                if c.kind != ProbeKind::Front && !owned(pt[0]) {
+                if !matches!(c.kind, ProbeKind::Front | ProbeKind::Wavemaker) && !owned(pt[0]) {
                     return f64::NEG_INFINITY;
                 }
                 match c.kind {
                     ProbeKind::Pressure => probe::pressure(&nb, &self.kernel, &pt),
                     ProbeKind::Front => probe::front(&self.s.x),
+                    ProbeKind::Wavemaker => self.wavemaker_motion().map_or(0.0, |m| m.0),
                     ProbeKind::Velocity => probe::velocity(&nb, &self.kernel, &pt)[c.component],
                     ProbeKind::Elevation => probe::elevation(
                         &nb,

@@ -7,6 +7,9 @@ use crate::error::{HouleError, Result};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
+mod wave_channel;
+pub use wave_channel::{DampingSpec, MotionKind, Spectrum, WavemakerSpec};
+
 /// A whole scene file.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
 #[serde(deny_unknown_fields)]
@@ -26,6 +29,12 @@ pub struct Scene {
     pub output: Output,
     #[serde(default)]
     pub parallel: Parallel,
+    /// The piston wavemaker at the tank's left end (at most one).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wavemaker: Option<WavemakerSpec>,
+    /// The absorbing zone.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub damping: Option<DampingSpec>,
 }
 
 /// Properties of the liquid and of the weakly-compressible model.
@@ -210,6 +219,8 @@ pub enum ProbeKind {
     /// Shepard-interpolated velocity (m/s) at `position`: columns `name_u`, `name_v`
     /// (and `name_w` in 3D).
     Velocity,
+    /// The piston's displacement from its rest position (m).
+    Wavemaker,
 }
 
 /// Most gauges in one array (`x = { start, spacing, count }`).
@@ -423,10 +434,20 @@ impl Scene {
         let text = std::fs::read_to_string(path).map_err(|e| {
             HouleError::Io(format!("cannot read scene file {}: {e}", path.display()))
         })?;
-        let scene = Scene::from_toml_str(&text).map_err(|e| match e {
+        let mut scene = Scene::from_toml_str(&text).map_err(|e| match e {
             HouleError::Scene(m) => HouleError::Scene(format!("{}: {m}", path.display())),
             other => other,
         })?;
+        // a paddle file is relative to the scene file; kept absolute, so that the copy of
+        // the scene in an output directory (or a checkpoint) still finds it
+        if let Some(w) = scene.wavemaker.as_mut()
+            && let Some(p) = w.path.as_mut()
+        {
+            let dir = path.parent().unwrap_or(Path::new(""));
+            let joined = dir.join(&*p);
+            let abs = std::path::absolute(&joined).unwrap_or(joined);
+            *p = abs.to_string_lossy().into_owned();
+        }
         Ok((text, scene))
     }
 
@@ -511,6 +532,19 @@ impl Scene {
         }
         self.validate_boxes()?;
         self.validate_probes()?;
+        if let Some(w) = &self.wavemaker {
+            w.validate()?;
+            if !t.walls.contains(&WallName::Left) {
+                return err(
+                    "wavemaker: the piston replaces the left wall; list \"left\" in \
+                            tank.walls"
+                        .into(),
+                );
+            }
+        }
+        if let Some(z) = &self.damping {
+            z.validate(self)?;
+        }
         check_positive("output.probe_interval", self.output.probe_interval)?;
         if let Some(v) = self.output.vtk_interval {
             check_positive("output.vtk_interval", v)?;
@@ -602,10 +636,21 @@ impl Scene {
                         return err(format!("probe[{k}].x: not used by kind = \"velocity\""));
                     }
                 }
-                ProbeKind::Front => {
+                ProbeKind::Front | ProbeKind::Wavemaker => {
+                    let kind = if p.kind == ProbeKind::Front {
+                        "front"
+                    } else {
+                        "wavemaker"
+                    };
                     if p.position.is_some() || p.x.is_some() {
                         return err(format!(
-                            "probe[{k}] ({}): kind = \"front\" takes no position or x",
+                            "probe[{k}] ({}): kind = \"{kind}\" takes no position or x",
+                            p.name
+                        ));
+                    }
+                    if p.kind == ProbeKind::Wavemaker && self.wavemaker.is_none() {
+                        return err(format!(
+                            "probe[{k}] ({}): kind = \"wavemaker\" needs a [wavemaker]",
                             p.name
                         ));
                     }
