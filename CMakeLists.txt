@@ -166,6 +166,7 @@ endfunction()
 houle_c_program(dam_break examples_c/dam_break.c)
 houle_c_program(bench_step examples_c/bench_step.c)
 houle_c_program(checkpoint_restart examples_c/checkpoint_restart.c)
+houle_c_program(wave_channel_host examples_c/wave_channel_host.c)
 houle_c_program(test_errors tests/c/test_errors.c)
 houle_c_program(test_never_abort tests/c/test_never_abort.c)
 houle_c_program(test_api tests/c/test_api.c)
@@ -193,6 +194,7 @@ if(HOULE_WITH_FORTRAN)
     add_dependencies(${name} houle_cargo)
   endfunction()
   houle_fortran_program(dam_break_f examples_fortran/dam_break.f90)
+  houle_fortran_program(wave_channel_host_f examples_fortran/wave_channel_host.f90)
   houle_fortran_program(test_api_f tests/fortran/test_api.f90)
   houle_fortran_program(test_error_stop_f tests/fortran/test_error_stop.f90)
 endif()
@@ -241,6 +243,24 @@ add_test(NAME agreement_c_runner
   COMMAND compare_csv "${_agree}/rust/probes.csv" "${_agree}/dam_break_c.csv" 0)
 set_tests_properties(agreement_c_runner PROPERTIES FIXTURES_REQUIRED "runner_csv;c_csv")
 
+# The wavemaker driven by a host (examples_c/wave_channel_host.c) with the formula of the
+# regular paddle against the runner's regular run: through each step the host's piston
+# moves at the velocity it gave, the regular one follows the formula at every stage, so
+# the gauges (about 0.2 m) agree to 1e-4 relative (2e-5 m, 0.2 % of the wave height), not
+# bit for bit (tests/wave_channel.rs measures 0.02 % of H on the same kind of channel).
+set(HOULE_WAVE_REGULAR "${CMAKE_CURRENT_SOURCE_DIR}/tests/data/wave_channel_regular.toml")
+set(HOULE_WAVE_HOST "${CMAKE_CURRENT_SOURCE_DIR}/tests/data/wave_channel_host.toml")
+add_test(NAME runner_wave_channel
+  COMMAND "${HOULE_RUNNER}" run "${HOULE_WAVE_REGULAR}" --out "${_agree}/wave_regular" --quiet)
+set_tests_properties(runner_wave_channel PROPERTIES FIXTURES_SETUP wave_regular)
+add_test(NAME example_c_wave_channel_host
+  COMMAND wave_channel_host "${HOULE_WAVE_HOST}" "${_agree}/wave_host_c.csv" 0.01 2.0 0.004 1.5)
+set_tests_properties(example_c_wave_channel_host PROPERTIES FIXTURES_SETUP wave_host_c)
+add_test(NAME agreement_c_wave_channel_host
+  COMMAND compare_csv "${_agree}/wave_regular/probes.csv" "${_agree}/wave_host_c.csv" 1e-4)
+set_tests_properties(agreement_c_wave_channel_host PROPERTIES
+  FIXTURES_REQUIRED "wave_regular;wave_host_c")
+
 find_program(HOULE_VALGRIND valgrind)
 if(HOULE_VALGRIND)
   set(_vg "${HOULE_VALGRIND}" --error-exitcode=1 --leak-check=full
@@ -269,6 +289,18 @@ if(HOULE_WITH_FORTRAN)
     COMMAND compare_csv "${_agree}/rust/probes.csv" "${_agree}/dam_break_f.csv" 0)
   set_tests_properties(agreement_fortran_runner PROPERTIES
     FIXTURES_REQUIRED "runner_csv;fortran_csv")
+  add_test(NAME example_fortran_wave_channel_host
+    COMMAND wave_channel_host_f "${HOULE_WAVE_HOST}" "${_agree}/wave_host_f.csv" 0.01 2.0 0.004 1.5)
+  set_tests_properties(example_fortran_wave_channel_host PROPERTIES FIXTURES_SETUP wave_host_f)
+  add_test(NAME agreement_fortran_wave_channel_host
+    COMMAND compare_csv "${_agree}/wave_regular/probes.csv" "${_agree}/wave_host_f.csv" 1e-4)
+  set_tests_properties(agreement_fortran_wave_channel_host PROPERTIES
+    FIXTURES_REQUIRED "wave_regular;wave_host_f")
+  # the two hosts evaluate the same formula the same way: bit for bit
+  add_test(NAME agreement_fortran_c_wave_channel_host
+    COMMAND compare_csv "${_agree}/wave_host_c.csv" "${_agree}/wave_host_f.csv" 0)
+  set_tests_properties(agreement_fortran_c_wave_channel_host PROPERTIES
+    FIXTURES_REQUIRED "wave_host_c;wave_host_f")
 endif()
 
 # The MPI hosts under mpiexec on 2 and 3 ranks, each compared bit for bit with the serial

@@ -66,6 +66,7 @@ module houle
         houle_probe_by_index, houle_get_probe_values
     public :: houle_warning_count, houle_warning_message
     public :: houle_save, houle_load, houle_load_mpi, houle_set_velocities
+    public :: houle_set_wavemaker, houle_get_wavemaker
 
     !> Positions (m) into a rank-1 array (interleaved) or a (dim, n) array.
     interface houle_get_positions
@@ -156,6 +157,22 @@ module houle
             real(c_double), value :: x_lo, x_hi
             integer(c_int32_t) :: s
         end function c_houle_set_slab
+
+        function c_houle_set_wavemaker(sim, displacement, velocity) &
+            bind(C, name="houle_set_wavemaker") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), value :: displacement, velocity
+            integer(c_int32_t) :: s
+        end function c_houle_set_wavemaker
+
+        function c_houle_get_wavemaker(sim, displacement, velocity) &
+            bind(C, name="houle_get_wavemaker") result(s)
+            import :: c_ptr, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: displacement, velocity
+            integer(c_int32_t) :: s
+        end function c_houle_get_wavemaker
 
         function c_houle_get_slab(sim, x_lo, x_hi) bind(C, name="houle_get_slab") result(s)
             import :: c_ptr, c_double, c_int32_t
@@ -591,6 +608,26 @@ contains
         integer, intent(out), optional :: status
         call finish(c_houle_get_slab(sim, x_lo, x_hi), status)
     end subroutine houle_get_slab
+
+    ! ---- the wavemaker driven by the host ----------------------------------------------------
+
+    !> The piston of a scene with [wavemaker] motion = "host" for the next step: at
+    !> displacement (m, from rest) now, moving at velocity (m/s) through the step. Call it
+    !> before each step (collective under MPI, the same values on every rank).
+    subroutine houle_set_wavemaker(sim, displacement, velocity, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(in) :: displacement, velocity
+        integer, intent(out), optional :: status
+        call finish(c_houle_set_wavemaker(sim, displacement, velocity), status)
+    end subroutine houle_set_wavemaker
+
+    !> The piston's displacement (m, from rest) and velocity (m/s) now, for any motion.
+    subroutine houle_get_wavemaker(sim, displacement, velocity, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout) :: displacement, velocity
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_wavemaker(sim, displacement, velocity), status)
+    end subroutine houle_get_wavemaker
 
     ! ---- state ------------------------------------------------------------------------------
 

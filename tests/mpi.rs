@@ -410,3 +410,29 @@ fn checkpoint_on_3_ranks_restarts_on_1_and_2() {
         );
     }
 }
+
+/// The wave channel (issue 11): the moving piston's ghosts and the damping zone live on
+/// whichever ranks hold them; a coarse channel (tests/data/wave_channel_regular.toml with
+/// a damping zone, 1000 particles, the piston crossing the first slab's particles' halo)
+/// is bitwise serial on 2 and 3 ranks with rebalancing every 13 steps.
+#[test]
+fn wave_channel_is_bitwise_serial_on_2_and_3_ranks_with_rebalancing() {
+    let text =
+        std::fs::read_to_string(Path::new(ROOT).join("tests/data/wave_channel_regular.toml"))
+            .unwrap();
+    let sc = tmp("wave_channel.toml");
+    std::fs::write(&sc, text.replace("[[probe]]", "[damping]\n\n[[probe]]")).unwrap();
+    let args = [
+        "--end-time",
+        "1.5",
+        "--probe-every",
+        "10",
+        "--rebalance",
+        "13",
+    ];
+    let serial = run(0, 1, &sc, "wave_serial.txt", &args);
+    for ranks in [2, 3] {
+        let m = run(ranks, 1, &sc, &format!("wave_{ranks}.txt"), &args);
+        assert_same(&serial, &m, &format!("wave channel, {ranks} ranks"));
+    }
+}

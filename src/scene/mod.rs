@@ -664,6 +664,7 @@ impl Scene {
                             ));
                         };
                         check_gauges(k, x)?;
+                        self.check_gauges_in_channel(k, x)?;
                         if p.position.is_some() {
                             return err(format!(
                                 "probe[{k}].position: in 2D an elevation probe takes x"
@@ -694,6 +695,55 @@ impl Scene {
                     "probe column {:?} appears twice (a probe's name, a gauge of an array \
                      `name_i`, or a velocity component `name_u`, `name_v`, `name_w`)",
                     c.name
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Elevation gauges lie inside the tank and, with a wavemaker, ahead of the piston.
+    fn check_gauges_in_channel(&self, k: usize, x: GaugeX) -> Result<()> {
+        let (lo, hi) = (self.tank.min[0], self.tank.max[0]);
+        let rest = self.wavemaker.as_ref().map(|w| {
+            w.rest_position.unwrap_or_else(|| {
+                self.fluid_box
+                    .iter()
+                    .map(|b| b.min[0])
+                    .fold(f64::INFINITY, f64::min)
+            })
+        });
+        let gauges: Vec<(String, f64)> = match x {
+            GaugeX::At(x) => vec![(format!("probe[{k}].x"), x)],
+            GaugeX::Array {
+                start,
+                spacing,
+                count,
+            } => [0, count - 1]
+                .iter()
+                .map(|&i| {
+                    (
+                        format!("probe[{k}].x: gauge {i}, x"),
+                        start + i as f64 * spacing,
+                    )
+                })
+                .collect(),
+        };
+        for (key, x) in gauges {
+            if x < lo || x > hi {
+                return err(format!(
+                    "{key} = {}: outside the tank (x from {} to {})",
+                    crate::limits::num(x),
+                    crate::limits::num(lo),
+                    crate::limits::num(hi)
+                ));
+            }
+            if let Some(r) = rest
+                && x <= r
+            {
+                return err(format!(
+                    "{key} = {}: at or behind the wavemaker's rest position x = {}",
+                    crate::limits::num(x),
+                    crate::limits::num(r)
                 ));
             }
         }

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The wave channel against wavemaker theory (issue 11, "must show" 1 and 2): the seed's
+# channel (scenes/wave_channel.toml) at each frequency given, a gauge array over one to
+# two wavelengths from the paddle, the height against Biesel's transfer function and the
+# wavelength against the dispersion relation (tools/wave_heights.py).
+#
+#   scripts/wave_validation.sh [DX] [KERNEL] [H_OVER_DX] [FREQUENCIES...]
+#
+# Defaults: dx = 0.01 (depth/dx = 20), gaussian, 1.33, the seed's six frequencies. Runs go
+# to validation/wave/<kernel>_dx<dx>_f<f>/ (an existing result is kept: rerunning resumes);
+# each prints its line of the table, and the JSON sits beside probes.csv.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dx=${1:-0.01}
+kernel=${2:-gaussian}
+hdx=${3:-1.33}
+shift $(( $# < 3 ? $# : 3 ))
+freqs=("$@")
+[ ${#freqs[@]} -gt 0 ] || freqs=(0.814 1.02 1.224 1.428 1.633 1.839)
+cargo build --release --quiet
+for f in "${freqs[@]}"; do
+    out=validation/wave/${kernel}_dx${dx}_f${f}
+    # L, cg and T of linear theory; gauges at L, L + L/10, ..., 2L; the window: the ramp
+    # (2T), the front's travel to 2L at cg, two periods more, then four periods
+    read -r start spacing t0 t1 < <(python3 - "$f" <<'PY'
+import math, sys
+f = float(sys.argv[1]); h, g = 0.2, 9.81
+w = 2 * math.pi * f
+k = w * w / g / math.sqrt(math.tanh(w * w / g * h))
+for _ in range(60):
+    t = math.tanh(k * h); k -= (g * k * t - w * w) / (g * t + g * k * h * (1 - t * t))
+L = 2 * math.pi / k; T = 1 / f
+cg = 0.5 * w / k * (1 + 2 * k * h / math.sinh(2 * k * h))
+t0 = 2 * T + 2 * L / cg + 2 * T
+print(f"{L:.6f} {L / 10:.6f} {t0:.4f} {t0 + 4 * T:.4f}")
+PY
+)
+    if [ ! -f "$out/result.json" ]; then
+        mkdir -p "$out"
+        sed -e "s/^frequency = .*/frequency = $f/" \
+            -e "s/^dx = .*/dx = $dx/" \
+            -e "s/^kernel = .*/kernel = \"$kernel\"/" \
+            -e "s/^h_over_dx = .*/h_over_dx = $hdx/" \
+            -e "s/^end_time = .*/end_time = $(python3 -c "print(round($t1 + 0.05, 3))")/" \
+            -e "s/^x = { start = .*/x = { start = $start, spacing = $spacing, count = 11 }/" \
+            scenes/wave_channel.toml > "$out/input.toml"
+        start_s=$(date +%s.%N)
+        target/release/houle run "$out/input.toml" --out "$out" --quiet
+        echo "$(python3 -c "print(round($(date +%s.%N) - $start_s, 1))")" > "$out/wall_seconds"
+        python3 tools/wave_heights.py "$out" --frequency "$f" --window "$t0,$t1" \
+            --json "$out/result.json" > "$out/heights.txt"
+    fi
+    python3 - "$out" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1] + "/result.json"))
+wall = open(sys.argv[1] + "/wall_seconds").read().strip()
+print(f"| {r['frequency']} | {r['kernel']} | {r['depth'] / r['dx']:.0f} | {r['theory_wavelength']:.4f} | "
+      f"{r['biesel_height'] * 1000:.3f} | {r['mean_height'] * 1000:.3f} | "
+      f"{100 * (r['mean_height'] / r['biesel_height'] - 1):+.2f} % | {r['wavelength']:.4f} | "
+      f"{100 * (r['wavelength'] / r['theory_wavelength'] - 1):+.2f} % | {wall} s |")
+PY
+done
