@@ -8,11 +8,12 @@
 //! |---|---|
 //! | 0 | magic `HOULECKP` |
 //! | 8 | format version (u32), dim (u32) |
-//! | 16 | flags (u32; bit 0: the Verlet previous state follows), reserved (u32, 0) |
+//! | 16 | flags (u32; bit 0: the Verlet previous state follows; bit 1, from version 2: the host-driven wavemaker's state follows the scene), reserved (u32, 0) |
 //! | 24 | particles n (u64), scene text length L (u64) |
 //! | 40 | time, last dt (f64) |
 //! | 56 | steps, evaluations, pair interactions, ghosts, wall reflections (u64; summed over ranks) |
 //! | 96 | the scene as TOML (L bytes, zero-padded to a multiple of 8) |
+//! | … | with flag 1: the host paddle (6 f64: last displacement and velocity, 1 if a paddle is set for the next step else 0, its time, displacement, velocity) |
 //! | … | ids (n u64, ascending), x (n·dim f64), u (n·dim), ρ (n); then, with flag 0, the previous step's x, u, ρ |
 //! | end − 8 | checksum: FNV-1a over the 64-bit little-endian words of everything before it |
 //!
@@ -22,8 +23,10 @@
 use crate::error::{HouleError, Result};
 
 const MAGIC: &[u8; 8] = b"HOULECKP";
-/// The format this build writes and reads.
-pub const FORMAT_VERSION: u32 = 1;
+/// The format this build writes (it reads versions 1 and 2; version 1 has no wavemaker).
+pub const FORMAT_VERSION: u32 = 2;
+/// f64 words of the host-driven wavemaker's state.
+pub const WAVEMAKER_WORDS: usize = 6;
 const HEADER: usize = 96;
 
 /// The contents of a checkpoint, independent of the dimension.
@@ -44,6 +47,8 @@ pub struct Checkpoint {
     pub rho: Vec<f64>,
     /// The Verlet integrator's previous step (x, u, ρ), when it carries one.
     pub prev: Option<(Vec<f64>, Vec<f64>, Vec<f64>)>,
+    /// The host-driven wavemaker's state (Wavemaker::host_state), when the scene has one.
+    pub wavemaker: Option<[f64; WAVEMAKER_WORDS]>,
 }
 
 /// FNV-1a over 64-bit words (the length is a multiple of 8).
@@ -60,11 +65,15 @@ fn padded(len: usize) -> usize {
     len.div_ceil(8) * 8
 }
 
-/// Words of f64 and u64 after the scene: ids, x, v, rho and the previous state.
-fn body_words(n: u64, dim: u64, prev: bool) -> Option<u64> {
+/// Words of f64 and u64 after the scene: the wavemaker, ids, x, v, rho and the previous
+/// state.
+fn body_words(n: u64, dim: u64, prev: bool, wavemaker: bool) -> Option<u64> {
     let state = n.checked_mul(2 * dim + 1)?;
     let prev_words = if prev { state } else { 0 };
-    n.checked_add(state)?.checked_add(prev_words)
+    let wm = if wavemaker { WAVEMAKER_WORDS as u64 } else { 0 };
+    n.checked_add(state)?
+        .checked_add(prev_words)?
+        .checked_add(wm)
 }
 
 impl Checkpoint {
@@ -75,12 +84,19 @@ impl Checkpoint {
     /// The file's bytes.
     pub fn encode(&self) -> Vec<u8> {
         let n = self.ids.len();
-        let words = body_words(n as u64, self.dim as u64, self.prev.is_some()).expect("sizes");
+        let words = body_words(
+            n as u64,
+            self.dim as u64,
+            self.prev.is_some(),
+            self.wavemaker.is_some(),
+        )
+        .expect("sizes");
         let mut b = Vec::with_capacity(HEADER + padded(self.scene.len()) + 8 * words as usize + 8);
         b.extend_from_slice(MAGIC);
         b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         b.extend_from_slice(&(self.dim as u32).to_le_bytes());
-        b.extend_from_slice(&(self.prev.is_some() as u32).to_le_bytes());
+        let flags = self.prev.is_some() as u32 | (self.wavemaker.is_some() as u32) << 1;
+        b.extend_from_slice(&flags.to_le_bytes());
         b.extend_from_slice(&0u32.to_le_bytes());
         for w in [n as u64, self.scene.len() as u64] {
             b.extend_from_slice(&w.to_le_bytes());
@@ -93,6 +109,9 @@ impl Checkpoint {
         }
         b.extend_from_slice(self.scene.as_bytes());
         b.resize(HEADER + padded(self.scene.len()), 0);
+        for f in self.wavemaker.iter().flatten() {
+            b.extend_from_slice(&f.to_le_bytes());
+        }
         for id in &self.ids {
             b.extend_from_slice(&id.to_le_bytes());
         }
@@ -128,9 +147,9 @@ impl Checkpoint {
         let u32_at = |o: usize| u32::from_le_bytes(bytes[o..o + 4].try_into().expect("4"));
         let u64_at = |o: usize| u64::from_le_bytes(bytes[o..o + 8].try_into().expect("8"));
         let version = u32_at(8);
-        if version != FORMAT_VERSION {
+        if version != FORMAT_VERSION && version != 1 {
             return bad(format!(
-                "format version {version}; this houle ({}) reads version {FORMAT_VERSION}{}",
+                "format version {version}; this houle ({}) reads versions 1 to {FORMAT_VERSION}{}",
                 env!("CARGO_PKG_VERSION"),
                 if version > FORMAT_VERSION {
                     " (the file comes from a newer houle)"
@@ -144,12 +163,14 @@ impl Checkpoint {
             return bad(format!("dim = {dim} in the header: must be 2 or 3"));
         }
         let flags = u32_at(16);
-        if flags > 1 || u32_at(20) != 0 {
+        let known = if version == 1 { 1 } else { 3 };
+        if flags & !known != 0 || u32_at(20) != 0 {
             return bad(format!("unknown flags {flags:#x} in the header"));
         }
         let prev = flags & 1 == 1;
+        let has_wavemaker = flags & 2 == 2;
         let (n, scene_len) = (u64_at(24), u64_at(32));
-        let expected = body_words(n, dim as u64, prev)
+        let expected = body_words(n, dim as u64, prev, has_wavemaker)
             .and_then(|w| w.checked_mul(8))
             .and_then(|w| w.checked_add(padded(scene_len.min(u64::MAX / 2) as usize) as u64))
             .and_then(|w| w.checked_add(HEADER as u64 + 8));
@@ -182,6 +203,10 @@ impl Checkpoint {
             at += 8 * count;
             words
         };
+        let wavemaker = has_wavemaker.then(|| {
+            let w = take(WAVEMAKER_WORDS);
+            std::array::from_fn(|k| f64::from_bits(w[k]))
+        });
         let ids = take(n);
         let mut floats =
             |count: usize| -> Vec<f64> { take(count).into_iter().map(f64::from_bits).collect() };
@@ -201,6 +226,7 @@ impl Checkpoint {
             v,
             rho,
             prev,
+            wavemaker,
         })
     }
 
@@ -279,6 +305,7 @@ mod tests {
             v: f(2 * n),
             rho: f(n),
             prev: prev.then(|| (f(2 * n), f(2 * n), f(n))),
+            wavemaker: prev.then_some([0.1, 0.2, 1.0, 0.3, 0.4, 0.5]),
         }
     }
 

@@ -447,6 +447,26 @@ impl Wavemaker {
         Ok(())
     }
 
+    /// The host-driven state for a checkpoint: the last displacement and velocity, then 1
+    /// and the paddle set for the next step (time, displacement, velocity), or 0s.
+    pub fn host_state(&self) -> [f64; crate::checkpoint::WAVEMAKER_WORDS] {
+        let (d, u) = self.last_host;
+        match self.host {
+            Some(h) => [d, u, 1.0, h.time, h.displacement, h.velocity],
+            None => [d, u, 0.0, 0.0, 0.0, 0.0],
+        }
+    }
+
+    /// Restores `host_state`.
+    pub fn restore_host_state(&mut self, s: &[f64; crate::checkpoint::WAVEMAKER_WORDS]) {
+        self.last_host = (s[0], s[1]);
+        self.host = (s[2] == 1.0).then_some(HostPaddle {
+            time: s[3],
+            displacement: s[4],
+            velocity: s[5],
+        });
+    }
+
     /// After a step the host must set the paddle again.
     pub fn step_done(&mut self, t_new: f64) {
         if let Some(h) = self.host.take() {

@@ -375,3 +375,85 @@ fn the_loader_survives_a_fuzz() {
     assert!(refused > 1900);
     let _ = std::fs::remove_dir_all(&d);
 }
+
+/// The coarse wave channel of tests/data (a regular paddle, or the host's with a paddle set
+/// before the save and stepped after the load), with a damping zone: 0 → T equals 0 → T/2,
+/// save, load, T/2 → T bit for bit (the piston's place follows from the time; the host's
+/// paddle is in the checkpoint).
+#[test]
+fn the_wave_channel_restarts_bit_for_bit() {
+    const T: f64 = 0.6;
+    let regular = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/wave_channel_regular.toml"
+    ))
+    .unwrap()
+    .replace(
+        "[[probe]]",
+        "[damping]\n\n[[probe]]\nname = \"paddle\"\nkind = \"wavemaker\"\n\n[[probe]]",
+    );
+    let host = regular
+        .replace(
+            "motion = \"regular\"\namplitude = 0.004\nfrequency = 1.5",
+            "motion = \"host\"",
+        )
+        .replace("[damping]", "[damping]\nx_start = 1.2");
+    for (name, text) in [("regular", regular), ("host", host)] {
+        let is_host = name == "host";
+        let d = dir(&format!("wave_{name}"));
+        // the host's paddle: a slow push, set before each step
+        let paddle = |t: f64| (0.002 * (3.0 * t).sin(), 0.006 * (3.0 * t).cos());
+        let step_to = |sim: &mut Simulation, t_end: f64| {
+            if !is_host {
+                return sim.advance(t_end).unwrap();
+            }
+            while sim.time() < t_end {
+                let (x, u) = paddle(sim.time());
+                sim.set_wavemaker(x, u).unwrap();
+                sim.step_limited(t_end - sim.time()).unwrap();
+            }
+        };
+        let mut straight = Simulation::from_toml_str(&text).unwrap();
+        let mut first = Simulation::from_toml_str(&text).unwrap();
+        step_to(&mut straight, T / 2.0);
+        step_to(&mut first, T / 2.0);
+        if is_host {
+            // set before the save, stepped after the load
+            let (x, u) = paddle(T / 2.0);
+            straight.set_wavemaker(x, u).unwrap();
+            first.set_wavemaker(x, u).unwrap();
+        }
+        let half = d.join("half.houle");
+        first.save(&half).unwrap();
+        drop(first);
+        let mut resumed = Simulation::load(&half).unwrap();
+        assert_eq!(
+            resumed.wavemaker_motion(),
+            straight.wavemaker_motion(),
+            "{name}"
+        );
+        if is_host {
+            straight.step().unwrap();
+            resumed.step().unwrap();
+        }
+        for k in 1..=6 {
+            let t = T / 2.0 + k as f64 * T / 12.0;
+            step_to(&mut straight, t);
+            step_to(&mut resumed, t);
+            let (a, b) = (straight.probe_values(), resumed.probe_values());
+            assert!(
+                a.iter().zip(&b).all(|(x, y)| x.to_bits() == y.to_bits()),
+                "{name}: probes at t = {t}: {a:?} vs {b:?}"
+            );
+        }
+        assert_eq!(straight.stats().steps, resumed.stats().steps);
+        let (fa, fb) = (
+            fingerprint(&straight, &d.join("a.houle")),
+            fingerprint(&resumed, &d.join("b.houle")),
+        );
+        assert!(fa == fb, "{name}: the final states differ");
+        let c = Checkpoint::decode(&fa, "a").unwrap();
+        assert_eq!(c.wavemaker.is_some(), is_host);
+        let _ = std::fs::remove_dir_all(&d);
+    }
+}

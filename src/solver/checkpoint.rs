@@ -69,6 +69,11 @@ impl<const D: usize> Solver<D> {
             v,
             rho,
             prev: carry.then(|| state(2 + 2 * D)),
+            wavemaker: self
+                .wavemaker
+                .as_ref()
+                .filter(|w| w.is_host())
+                .map(|w| w.host_state()),
         }))
     }
 
@@ -127,6 +132,9 @@ impl<const D: usize> Solver<D> {
         let root = solver.comm.rank() == 0;
         let share = |v: u64| if root { v } else { 0 };
         solver.time = c.time;
+        if let (Some(w), Some(state)) = (solver.wavemaker.as_mut(), c.wavemaker) {
+            w.restore_host_state(&state);
+        }
         solver.place_piston(c.time);
         solver.last_dt = c.last_dt;
         solver.stats = Stats {
