@@ -66,7 +66,7 @@ module houle
         houle_probe_by_index, houle_get_probe_values
     public :: houle_warning_count, houle_warning_message
     public :: houle_save, houle_load, houle_load_mpi, houle_set_velocities
-    public :: houle_set_wavemaker, houle_get_wavemaker
+    public :: houle_set_wavemaker, houle_get_wavemaker, houle_reflection
 
     !> Positions (m) into a rank-1 array (interleaved) or a (dim, n) array.
     interface houle_get_positions
@@ -173,6 +173,15 @@ module houle
             real(c_double), intent(inout) :: displacement, velocity
             integer(c_int32_t) :: s
         end function c_houle_get_wavemaker
+
+        function c_houle_reflection(sim, name, kr, h_incident, h_reflected) &
+            bind(C, name="houle_reflection") result(s)
+            import :: c_ptr, c_char, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            character(kind=c_char), intent(in) :: name(*)
+            real(c_double), intent(inout) :: kr, h_incident, h_reflected
+            integer(c_int32_t) :: s
+        end function c_houle_reflection
 
         function c_houle_get_slab(sim, x_lo, x_hi) bind(C, name="houle_get_slab") result(s)
             import :: c_ptr, c_double, c_int32_t
@@ -628,6 +637,16 @@ contains
         integer, intent(out), optional :: status
         call finish(c_houle_get_wavemaker(sim, displacement, velocity), status)
     end subroutine houle_get_wavemaker
+
+    !> The in-run analysis `name` ([[analysis]] kind = "reflection") from its samples so far:
+    !> the reflection coefficient and the incident and reflected wave heights (m).
+    subroutine houle_reflection(sim, name, kr, h_incident, h_reflected, status)
+        type(c_ptr), intent(in) :: sim
+        character(len=*), intent(in) :: name
+        real(c_double), intent(inout) :: kr, h_incident, h_reflected
+        integer, intent(out), optional :: status
+        call finish(c_houle_reflection(sim, to_c(name), kr, h_incident, h_reflected), status)
+    end subroutine houle_reflection
 
     ! ---- state ------------------------------------------------------------------------------
 

@@ -629,6 +629,20 @@ houle_status houle_set_wavemaker(houle_sim *sim, double displacement, double vel
 houle_status houle_get_wavemaker(const houle_sim *sim, double *displacement, double *velocity);
 
 /**
+ * The in-run analysis `name` (`[[analysis]] kind = "reflection"`) from its samples so far:
+ * the reflection coefficient `kr` = H_R / H_I and the incident and reflected wave heights
+ * (m). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (no analysis of that
+ * name — the message lists the scene's —, fewer samples than one period of its window so
+ * far; the outputs are then untouched), HOULE_ERR_PANIC. Not collective (every rank holds
+ * the same samples).
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `name` is NULL or a NUL-terminated string; `kr`,
+ * `h_incident` and `h_reflected` are NULL or point to a writable double each.
+ */
+houle_status houle_reflection(const houle_sim *sim, const char *name, double *kr, double *h_incident, double *h_reflected);
+
+/**
  * Writes the number of warnings of the simulation to `*n` (0 when there are none).
  * Not collective (every rank has the same warnings).
  *
@@ -677,6 +691,20 @@ houle_status houle_set_wavemaker(houle_sim *sim, double displacement, double vel
  * writable double each.
  */
 houle_status houle_get_wavemaker(const houle_sim *sim, double *displacement, double *velocity);
+
+/**
+ * The in-run analysis `name` (`[[analysis]] kind = "reflection"`) from its samples so far:
+ * the reflection coefficient `kr` = H_R / H_I and the incident and reflected wave heights
+ * (m). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (no analysis of that
+ * name — the message lists the scene's —, fewer samples than one period of its window so
+ * far; the outputs are then untouched), HOULE_ERR_PANIC. Not collective (every rank holds
+ * the same samples).
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `name` is NULL or a NUL-terminated string; `kr`,
+ * `h_incident` and `h_reflected` are NULL or point to a writable double each.
+ */
+houle_status houle_reflection(const houle_sim *sim, const char *name, double *kr, double *h_incident, double *h_reflected);
 
 #ifdef __cplusplus
 }  // extern "C"

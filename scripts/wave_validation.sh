@@ -9,6 +9,12 @@
 # Defaults: dx = 0.01 (depth/dx = 20), gaussian, 1.33, the seed's six frequencies. Runs go
 # to validation/wave/<kernel>_dx<dx>_f<f>/ (an existing result is kept: rerunning resumes);
 # each prints its line of the table, and the JSON sits beside probes.csv.
+#
+# With REFLECTION=1 each run goes on until the wave reflected by the damping zone's
+# entrance has come back over the gauges and four more periods have passed (about twice as
+# long), and the damping zone's reflection coefficient is measured there by Mansard &
+# Funke (`houle reflect`, gauges 0, 1 and 3: spacings L/10 and 3L/10, far from their
+# singularities). NO_DAMPING=1 removes the damping zone (the channel ends at a wall).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dx=${1:-0.01}
@@ -19,11 +25,11 @@ freqs=("$@")
 [ ${#freqs[@]} -gt 0 ] || freqs=(0.814 1.02 1.224 1.428 1.633 1.839)
 cargo build --release --quiet
 for f in "${freqs[@]}"; do
-    out=validation/wave/${kernel}_dx${dx}_f${f}
+    out=validation/wave/${kernel}_dx${dx}_f${f}${REFLECTION:+_long}${NO_DAMPING:+_nodamping}
     # L, cg and T of linear theory; gauges at L, L + L/10, ..., 2L; the window: the ramp
     # (2T), the front's travel to 2L at cg, two periods more, then four periods
-    read -r start spacing t0 t1 < <(python3 - "$f" <<'PY'
-import math, sys
+    read -r start spacing t0 t1 t2 t3 < <(python3 - "$f" <<'PY'
+import math, os, sys
 f = float(sys.argv[1]); h, g = 0.2, 9.81
 w = 2 * math.pi * f
 k = w * w / g / math.sqrt(math.tanh(w * w / g * h))
@@ -32,23 +38,38 @@ for _ in range(60):
 L = 2 * math.pi / k; T = 1 / f
 cg = 0.5 * w / k * (1 + 2 * k * h / math.sinh(2 * k * h))
 t0 = 2 * T + 2 * L / cg + 2 * T
-print(f"{L:.6f} {L / 10:.6f} {t0:.4f} {t0 + 4 * T:.4f}")
+# the zone's entrance at 5 - L (the wall at 5 without the zone): back over the first gauge
+# (at L), two periods, four more
+xs = 5 if os.environ.get("NO_DAMPING") else 5 - L
+t2 = 2 * T + (xs + (xs - L)) / cg + 2 * T
+print(f"{L:.6f} {L / 10:.6f} {t0:.4f} {t0 + 4 * T:.4f} {t2:.4f} {t2 + 4 * T:.4f}")
 PY
 )
+    end=$t1
+    [ -z "${REFLECTION:-}" ] || end=$t3
     if [ ! -f "$out/result.json" ]; then
         mkdir -p "$out"
         sed -e "s/^frequency = .*/frequency = $f/" \
             -e "s/^dx = .*/dx = $dx/" \
             -e "s/^kernel = .*/kernel = \"$kernel\"/" \
             -e "s/^h_over_dx = .*/h_over_dx = $hdx/" \
-            -e "s/^end_time = .*/end_time = $(python3 -c "print(round($t1 + 0.05, 3))")/" \
+            -e "s/^end_time = .*/end_time = $(python3 -c "print(round($end + 0.05, 3))")/" \
             -e "s/^x = { start = .*/x = { start = $start, spacing = $spacing, count = 11 }/" \
             scenes/wave_channel.toml > "$out/input.toml"
+        if [ -n "${NO_DAMPING:-}" ]; then
+            sed -i -e '/^\[damping\]/,/^strength/d' "$out/input.toml"
+        fi
         start_s=$(date +%s.%N)
         target/release/houle run "$out/input.toml" --out "$out" --quiet
         echo "$(python3 -c "print(round($(date +%s.%N) - $start_s, 1))")" > "$out/wall_seconds"
         python3 tools/wave_heights.py "$out" --frequency "$f" --window "$t0,$t1" \
             --json "$out/result.json" > "$out/heights.txt"
+        if [ -n "${REFLECTION:-}" ]; then
+            target/release/houle reflect "$out/probes.csv" --method mansard-funke \
+                --gauges g_0,g_1,g_3 --frequency "$f" --window "$t2,$t3" --json \
+                > "$out/reflection.json"
+            cat "$out/reflection.json"
+        fi
     fi
     python3 - "$out" <<'PY'
 import json, sys

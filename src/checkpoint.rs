@@ -8,13 +8,14 @@
 //! |---|---|
 //! | 0 | magic `HOULECKP` |
 //! | 8 | format version (u32), dim (u32) |
-//! | 16 | flags (u32; bit 0: the Verlet previous state follows; bit 1, from version 2: the host-driven wavemaker's state follows the scene), reserved (u32, 0) |
+//! | 16 | flags (u32; bit 0: the Verlet previous state follows; bit 1, from version 2: the wavemaker's state follows the scene), A: the words of the analyses' samples (u32; version 1: 0) |
 //! | 24 | particles n (u64), scene text length L (u64) |
 //! | 40 | time, last dt (f64) |
 //! | 56 | steps, evaluations, pair interactions, ghosts, wall reflections (u64; summed over ranks) |
 //! | 96 | the scene as TOML (L bytes, zero-padded to a multiple of 8) |
 //! | … | with flag 1: the host paddle (6 f64: last displacement and velocity, 1 if a paddle is set for the next step else 0, its time, displacement, velocity) |
 //! | … | ids (n u64, ascending), x (n·dim f64), u (n·dim), ρ (n); then, with flag 0, the previous step's x, u, ρ |
+//! | … | the in-run analyses' samples (A f64: per analysis in scene order, its next sampling time, n, n times, n values per gauge) |
 //! | end − 8 | checksum: FNV-1a over the 64-bit little-endian words of everything before it |
 //!
 //! Particles are stored in id order, so a checkpoint does not depend on the thread count
@@ -49,6 +50,8 @@ pub struct Checkpoint {
     pub prev: Option<(Vec<f64>, Vec<f64>, Vec<f64>)>,
     /// The host-driven wavemaker's state (Wavemaker::host_state), when the scene has one.
     pub wavemaker: Option<[f64; WAVEMAKER_WORDS]>,
+    /// The in-run analyses' samples (Recorder::to_words, one after the other).
+    pub analyses: Vec<f64>,
 }
 
 /// FNV-1a over 64-bit words (the length is a multiple of 8).
@@ -65,15 +68,16 @@ fn padded(len: usize) -> usize {
     len.div_ceil(8) * 8
 }
 
-/// Words of f64 and u64 after the scene: the wavemaker, ids, x, v, rho and the previous
-/// state.
-fn body_words(n: u64, dim: u64, prev: bool, wavemaker: bool) -> Option<u64> {
+/// Words of f64 and u64 after the scene: the wavemaker, ids, x, v, rho, the previous
+/// state and the analyses' samples.
+fn body_words(n: u64, dim: u64, prev: bool, wavemaker: bool, analyses: u64) -> Option<u64> {
     let state = n.checked_mul(2 * dim + 1)?;
     let prev_words = if prev { state } else { 0 };
     let wm = if wavemaker { WAVEMAKER_WORDS as u64 } else { 0 };
     n.checked_add(state)?
         .checked_add(prev_words)?
-        .checked_add(wm)
+        .checked_add(wm)?
+        .checked_add(analyses)
 }
 
 impl Checkpoint {
@@ -89,6 +93,7 @@ impl Checkpoint {
             self.dim as u64,
             self.prev.is_some(),
             self.wavemaker.is_some(),
+            self.analyses.len() as u64,
         )
         .expect("sizes");
         let mut b = Vec::with_capacity(HEADER + padded(self.scene.len()) + 8 * words as usize + 8);
@@ -97,7 +102,8 @@ impl Checkpoint {
         b.extend_from_slice(&(self.dim as u32).to_le_bytes());
         let flags = self.prev.is_some() as u32 | (self.wavemaker.is_some() as u32) << 1;
         b.extend_from_slice(&flags.to_le_bytes());
-        b.extend_from_slice(&0u32.to_le_bytes());
+        let a = u32::try_from(self.analyses.len()).expect("analyses' samples fit in u32 words");
+        b.extend_from_slice(&a.to_le_bytes());
         for w in [n as u64, self.scene.len() as u64] {
             b.extend_from_slice(&w.to_le_bytes());
         }
@@ -128,6 +134,7 @@ impl Checkpoint {
             floats(v);
             floats(rho);
         }
+        floats(&self.analyses);
         let sum = checksum(&b);
         b.extend_from_slice(&sum.to_le_bytes());
         b
@@ -164,13 +171,14 @@ impl Checkpoint {
         }
         let flags = u32_at(16);
         let known = if version == 1 { 1 } else { 3 };
-        if flags & !known != 0 || u32_at(20) != 0 {
+        let analysis_words = u32_at(20) as u64;
+        if flags & !known != 0 || (version == 1 && analysis_words != 0) {
             return bad(format!("unknown flags {flags:#x} in the header"));
         }
         let prev = flags & 1 == 1;
         let has_wavemaker = flags & 2 == 2;
         let (n, scene_len) = (u64_at(24), u64_at(32));
-        let expected = body_words(n, dim as u64, prev, has_wavemaker)
+        let expected = body_words(n, dim as u64, prev, has_wavemaker, analysis_words)
             .and_then(|w| w.checked_mul(8))
             .and_then(|w| w.checked_add(padded(scene_len.min(u64::MAX / 2) as usize) as u64))
             .and_then(|w| w.checked_add(HEADER as u64 + 8));
@@ -212,6 +220,7 @@ impl Checkpoint {
             |count: usize| -> Vec<f64> { take(count).into_iter().map(f64::from_bits).collect() };
         let (x, v, rho) = (floats(n * d), floats(n * d), floats(n));
         let prev = prev.then(|| (floats(n * d), floats(n * d), floats(n)));
+        let analyses = floats(analysis_words as usize);
         if ids.windows(2).any(|w| w[0] >= w[1]) {
             return bad("particle ids are not in ascending order".into());
         }
@@ -227,6 +236,7 @@ impl Checkpoint {
             rho,
             prev,
             wavemaker,
+            analyses,
         })
     }
 
@@ -306,6 +316,11 @@ mod tests {
             rho: f(n),
             prev: prev.then(|| (f(2 * n), f(2 * n), f(n))),
             wavemaker: prev.then_some([0.1, 0.2, 1.0, 0.3, 0.4, 0.5]),
+            analyses: if prev {
+                vec![1.0, 2.0, 3.0]
+            } else {
+                Vec::new()
+            },
         }
     }
 
@@ -338,8 +353,20 @@ mod tests {
     #[test]
     fn a_newer_format_is_named() {
         let mut b = sample(false).encode();
-        b[8] = 2;
+        b[8] = 3;
         let e = Checkpoint::decode(&b, "t").unwrap_err().to_string();
-        assert!(e.contains("version 2") && e.contains("newer"), "{e}");
+        assert!(e.contains("version 3") && e.contains("newer"), "{e}");
+    }
+
+    #[test]
+    fn version_1_files_are_read() {
+        // a version-1 file: no wavemaker, no analyses (flags and A zero), the same layout
+        let c = sample(false);
+        let mut b = c.encode();
+        b[8] = 1;
+        let end = b.len() - 8;
+        let sum = checksum(&b[..end]);
+        b[end..].copy_from_slice(&sum.to_le_bytes());
+        assert_eq!(Checkpoint::decode(&b, "t").unwrap(), c);
     }
 }

@@ -140,6 +140,11 @@ impl Simulation {
         dispatch!(self, s => s.set_wavemaker(displacement, velocity))
     }
 
+    /// The in-run reflection analysis `name` from its samples so far.
+    pub fn reflection(&self, name: &str) -> Result<crate::solver::Reflection> {
+        dispatch!(self, s => s.reflection(name))
+    }
+
     /// Writes a checkpoint of the simulation to `path`, atomically (collective: rank 0
     /// writes every rank's particles; docs/EMBEDDING.md, "Checkpoint and restart").
     pub fn save(&self, path: impl AsRef<Path>) -> Result<()> {

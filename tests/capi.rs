@@ -233,3 +233,89 @@ fn a_host_sets_the_velocities() {
         houle_destroy(sim);
     }
 }
+
+/// houle_set_wavemaker / houle_get_wavemaker / houle_reflection through the C ABI: the
+/// outputs are written only on success, NULLs and bad values are refused with a message.
+#[test]
+fn the_wavemaker_and_the_reflection_through_the_c_abi() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/wave_channel_host.toml"
+    ))
+    .unwrap()
+    .replace(
+        "[output]",
+        "[[analysis]]\nname = \"R\"\nkind = \"reflection\"\nmethod = \"goda-suzuki\"\n\
+         gauges = [\"g_0\", \"g_1\"]\nfrequency = 1.5\nwindow = [0.0, 1.0]\n[output]",
+    );
+    let sim = create(&text).unwrap();
+    unsafe {
+        let (mut x, mut u) = (7.0, 7.0);
+        assert_eq!(
+            houle_get_wavemaker(sim, &mut x, &mut u),
+            houle_status::HOULE_OK
+        );
+        assert_eq!((x, u), (0.0, 0.0));
+        let mut dt = 0.0;
+        assert_eq!(
+            houle_step(sim, &mut dt),
+            houle_status::HOULE_ERR_INVALID_ARGUMENT
+        );
+        assert!(message().contains("houle_set_wavemaker"), "{}", message());
+        assert_eq!(
+            houle_set_wavemaker(sim, f64::NAN, 0.0),
+            houle_status::HOULE_ERR_INVALID_ARGUMENT
+        );
+        assert!(message().contains("finite"), "{}", message());
+        assert_eq!(
+            houle_set_wavemaker(sim, 0.002, 0.02),
+            houle_status::HOULE_OK
+        );
+        assert_eq!(houle_step(sim, &mut dt), houle_status::HOULE_OK);
+        assert_eq!(
+            houle_get_wavemaker(sim, &mut x, &mut u),
+            houle_status::HOULE_OK
+        );
+        assert_eq!((x, u), (0.002 + 0.02 * dt, 0.02));
+        assert_eq!(
+            houle_get_wavemaker(sim, ptr::null_mut(), &mut u),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        let (mut kr, mut hi, mut hr) = (-1.0, -1.0, -1.0);
+        assert_eq!(
+            houle_reflection(sim, c"R".as_ptr(), &mut kr, &mut hi, &mut hr),
+            houle_status::HOULE_ERR_INVALID_ARGUMENT
+        );
+        assert!(message().contains("at least one period"), "{}", message());
+        assert_eq!((kr, hi, hr), (-1.0, -1.0, -1.0));
+        assert_eq!(
+            houle_reflection(sim, c"nope".as_ptr(), &mut kr, &mut hi, &mut hr),
+            houle_status::HOULE_ERR_INVALID_ARGUMENT
+        );
+        assert!(message().contains("no analysis \"nope\""), "{}", message());
+        assert_eq!(
+            houle_reflection(sim, ptr::null(), &mut kr, &mut hi, &mut hr),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        // a paddle at rest for a second: still water, a finite (tiny) wave
+        while {
+            let mut t = 0.0;
+            houle_time(sim, &mut t);
+            t < 1.0
+        } {
+            assert_eq!(houle_set_wavemaker(sim, 0.0, 0.0), houle_status::HOULE_OK);
+            assert_eq!(
+                houle_step_limited(sim, 0.05, &mut dt),
+                houle_status::HOULE_OK
+            );
+        }
+        assert_eq!(
+            houle_reflection(sim, c"R".as_ptr(), &mut kr, &mut hi, &mut hr),
+            houle_status::HOULE_OK,
+            "{}",
+            message()
+        );
+        assert!(kr.is_finite() && hi >= 0.0 && hr >= 0.0);
+        houle_destroy(sim);
+    }
+}

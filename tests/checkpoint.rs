@@ -377,12 +377,13 @@ fn the_loader_survives_a_fuzz() {
 }
 
 /// The coarse wave channel of tests/data (a regular paddle, or the host's with a paddle set
-/// before the save and stepped after the load), with a damping zone: 0 → T equals 0 → T/2,
-/// save, load, T/2 → T bit for bit (the piston's place follows from the time; the host's
-/// paddle is in the checkpoint).
+/// before the save and stepped after the load), with a damping zone and an in-run
+/// reflection analysis whose window spans the save: 0 → T equals 0 → T/2, save, load,
+/// T/2 → T bit for bit, the analysis included (the piston's place follows from the time;
+/// the host's paddle and the analysis' samples are in the checkpoint).
 #[test]
 fn the_wave_channel_restarts_bit_for_bit() {
-    const T: f64 = 0.6;
+    const T: f64 = 0.8;
     let regular = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/wave_channel_regular.toml"
@@ -391,6 +392,11 @@ fn the_wave_channel_restarts_bit_for_bit() {
     .replace(
         "[[probe]]",
         "[damping]\n\n[[probe]]\nname = \"paddle\"\nkind = \"wavemaker\"\n\n[[probe]]",
+    )
+    .replace(
+        "[output]",
+        "[[analysis]]\nname = \"R\"\nkind = \"reflection\"\nmethod = \"mansard-funke\"\n\
+         gauges = [\"g_0\", \"g_1\", \"g_3\"]\nfrequency = 1.5\nwindow = [0.0, 0.7]\n\n[output]",
     );
     let host = regular
         .replace(
@@ -452,8 +458,15 @@ fn the_wave_channel_restarts_bit_for_bit() {
             fingerprint(&resumed, &d.join("b.houle")),
         );
         assert!(fa == fb, "{name}: the final states differ");
+        let (ra, rb) = (
+            straight.reflection("R").unwrap(),
+            resumed.reflection("R").unwrap(),
+        );
+        assert_eq!(ra, rb, "{name}: the analysis differs");
+        assert!(ra.samples > 20, "{} samples", ra.samples);
         let c = Checkpoint::decode(&fa, "a").unwrap();
         assert_eq!(c.wavemaker.is_some(), is_host);
+        assert!(!c.analyses.is_empty());
         let _ = std::fs::remove_dir_all(&d);
     }
 }

@@ -509,3 +509,113 @@ fn an_irregular_paddle_is_seeded_and_reproducible() {
     assert_eq!(run(1), run(1));
     assert_ne!(run(1), run(2));
 }
+
+/// `[[analysis]] kind = "reflection"` in a run: `houle run` writes DIR/analysis.json, whose
+/// numbers agree with `houle reflect` on the same run's probes.csv (the analysis samples
+/// every T/20 at step ends, probes.csv every 0.01 s: close, not equal); houle_reflection's
+/// Rust twin refuses unknown names and too short a record; bad keys name themselves.
+#[test]
+fn an_in_run_reflection_analysis_matches_houle_reflect() {
+    let dir = std::env::temp_dir().join(format!("houle_analysis_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let analysis = "[[analysis]]\nname = \"R\"\nkind = \"reflection\"\nmethod = \"mansard-funke\"\n\
+                    gauges = [\"g_0\", \"g_1\", \"g_3\"]\nfrequency = 1.5\nwindow = [2.0, 4.0]\n";
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/wave_channel_regular.toml"
+    ))
+    .unwrap()
+    .replace("end_time = 2.0", "end_time = 4.0")
+    .replace("[output]", &format!("[damping]\n{analysis}\n[output]"));
+    let scene = dir.join("channel.toml");
+    std::fs::write(&scene, &text).unwrap();
+    let out = dir.join("out");
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_houle"))
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    let json = std::fs::read_to_string(out.join("analysis.json")).unwrap();
+    let number = |s: &str, key: &str| -> f64 {
+        let at = s
+            .find(&format!("\"{key}\": "))
+            .unwrap_or_else(|| panic!("{key} in {s}"));
+        let rest = &s[at + key.len() + 4..];
+        rest[..rest.find([',', '}']).unwrap()]
+            .trim()
+            .parse()
+            .unwrap()
+    };
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_houle"))
+        .args(["reflect", out.join("probes.csv").to_str().unwrap()])
+        .args([
+            "--method",
+            "mansard-funke",
+            "--gauges",
+            "g_0,g_1,g_3",
+            "--frequency",
+            "1.5",
+        ])
+        .args(["--window", "2.0,4.0", "--json"])
+        .output()
+        .unwrap();
+    let cli = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    eprintln!("in run: {json}\nhoule reflect: {cli}");
+    let (hi, hc) = (
+        number(&json, "incident_height"),
+        number(&cli, "incident_height"),
+    );
+    assert!((hi / hc - 1.0).abs() < 0.01, "{hi} vs {hc}");
+    let (ri, rc) = (
+        number(&json, "reflected_height"),
+        number(&cli, "reflected_height"),
+    );
+    assert!((ri - rc).abs() < 0.01 * hc, "{ri} vs {rc}");
+    assert!(number(&json, "samples") >= 59.0);
+
+    // the library: an unknown name, a record shorter than a period
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    let e = sim.reflection("nope").unwrap_err().to_string();
+    assert!(e.contains("\"R\""), "{e}");
+    sim.advance(2.3).unwrap();
+    let e = sim.reflection("R").unwrap_err().to_string();
+    assert!(e.contains("at least one period"), "{e}");
+    // bad keys
+    for (from, to, want) in [
+        (
+            "method = \"mansard-funke\"",
+            "method = \"goda-suzuki\"",
+            "takes 2 gauges",
+        ),
+        ("\"g_3\"]", "\"g_9\"]", "not an elevation probe column"),
+        (
+            "window = [2.0, 4.0]",
+            "window = [2.0, 2.1]",
+            "at least one period",
+        ),
+        (
+            "frequency = 1.5\nwindow",
+            "frequency = 0.0\nwindow",
+            "analysis[0].frequency",
+        ),
+        ("name = \"R\"", "name = \"\"", "analysis[0].name"),
+        // Goda & Suzuki with no spacing (a multiple of half a wavelength): singular
+        (
+            "method = \"mansard-funke\"\ngauges = [\"g_0\", \"g_1\", \"g_3\"]",
+            "method = \"goda-suzuki\"\ngauges = [\"g_0\", \"g_0\"]",
+            "analysis[0] (R)",
+        ),
+    ] {
+        let bad = text.replace(from, to);
+        let e = scene_error(&bad);
+        assert!(e.contains(want), "{to}: {e}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

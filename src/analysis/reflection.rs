@@ -17,8 +17,67 @@
 //! `harmonic` extracts A at one gauge from a record by least squares over a window.
 
 use nalgebra::{Complex, Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
 
 type C = Complex<f64>;
+
+/// The separation methods.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Method {
+    /// Two gauges, exact (Goda & Suzuki 1976).
+    GodaSuzuki,
+    /// Three gauges, least squares (Mansard & Funke 1980).
+    MansardFunke,
+    /// The seed's envelope of nodes and antinodes: three or more gauges spanning half a
+    /// wavelength.
+    Envelope,
+}
+
+impl Method {
+    /// The number of gauges the method takes: (at least, at most).
+    pub fn gauges(self) -> (usize, usize) {
+        match self {
+            Method::GodaSuzuki => (2, 2),
+            Method::MansardFunke => (3, 3),
+            Method::Envelope => (3, usize::MAX),
+        }
+    }
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Method::GodaSuzuki => "goda-suzuki",
+            Method::MansardFunke => "mansard-funke",
+            Method::Envelope => "envelope",
+        }
+    }
+}
+
+/// Incident and reflected waves by `method` from the complex amplitudes `a` at gauges at
+/// `x` (m, along +x), wavenumber k.
+pub fn separate(method: Method, a: &[C], x: &[f64], k: f64) -> Result<Separation, String> {
+    let (lo, hi) = method.gauges();
+    if a.len() != x.len() || a.len() < lo || a.len() > hi {
+        return Err(format!(
+            "{}: {} amplitudes at {} positions; it takes {}",
+            method.as_str(),
+            a.len(),
+            x.len(),
+            if lo == hi {
+                format!("{lo} gauges")
+            } else {
+                format!("{lo} or more gauges")
+            }
+        ));
+    }
+    match method {
+        Method::GodaSuzuki => goda_suzuki(a[0], a[1], k, x[1] - x[0]),
+        Method::MansardFunke => mansard_funke([a[0], a[1], a[2]], [x[0], x[1], x[2]], k),
+        Method::Envelope => {
+            let moduli: Vec<f64> = a.iter().map(|c| c.norm()).collect();
+            envelope(&moduli, x, k)
+        }
+    }
+}
 
 /// Incident and reflected wave amplitudes (m) and their ratio.
 #[derive(Debug, Clone, Copy, PartialEq)]

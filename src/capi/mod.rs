@@ -23,6 +23,7 @@ mod wavemaker;
 pub use checkpoint::{houle_load, houle_load_mpi, houle_save};
 pub use host_fields::houle_set_velocities;
 pub use warnings::{houle_warning_count, houle_warning_message};
+pub use wavemaker::{houle_get_wavemaker, houle_reflection, houle_set_wavemaker};
 
 use crate::simulation::Simulation;
 use ffi::{

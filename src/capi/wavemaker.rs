@@ -66,3 +66,44 @@ pub unsafe extern "C" fn houle_get_wavemaker(
         Ok(())
     })
 }
+
+/// The in-run analysis `name` (`[[analysis]] kind = "reflection"`) from its samples so far:
+/// the reflection coefficient `kr` = H_R / H_I and the incident and reflected wave heights
+/// (m). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (no analysis of that
+/// name — the message lists the scene's —, fewer samples than one period of its window so
+/// far; the outputs are then untouched), HOULE_ERR_PANIC. Not collective (every rank holds
+/// the same samples).
+///
+/// # Safety
+/// `sim` is NULL or a live handle; `name` is NULL or a NUL-terminated string; `kr`,
+/// `h_incident` and `h_reflected` are NULL or point to a writable double each.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn houle_reflection(
+    sim: *const houle_sim,
+    name: *const std::ffi::c_char,
+    kr: *mut f64,
+    h_incident: *mut f64,
+    h_reflected: *mut f64,
+) -> houle_status {
+    boundary("houle_reflection", || {
+        // SAFETY: the caller's contract.
+        let h = unsafe { sim_ref(sim) }?;
+        // SAFETY: the caller's contract.
+        let name = unsafe { super::ffi::arg_str(name, "name") }?;
+        if kr.is_null() || h_incident.is_null() || h_reflected.is_null() {
+            return Err(Failure::new(
+                houle_status::HOULE_ERR_NULL_ARGUMENT,
+                "kr, h_incident or h_reflected is NULL",
+            ));
+        }
+        let r = h.sim.reflection(name).map_err(Failure::from)?;
+        let s = r.separation;
+        // SAFETY: the three point to writable doubles (checked non-NULL above).
+        unsafe {
+            *kr = s.reflection_coefficient();
+            *h_incident = s.incident_height();
+            *h_reflected = s.reflected_height();
+        }
+        Ok(())
+    })
+}

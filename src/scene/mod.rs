@@ -8,7 +8,10 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 mod wave_channel;
-pub use wave_channel::{DampingSpec, MotionKind, Spectrum, WavemakerSpec};
+pub use wave_channel::{
+    AnalysisKind, AnalysisSpec, DampingSpec, MAX_ANALYSIS_SAMPLES, MotionKind, Spectrum,
+    WavemakerSpec,
+};
 
 /// A whole scene file.
 #[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
@@ -35,6 +38,9 @@ pub struct Scene {
     /// The absorbing zone.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub damping: Option<DampingSpec>,
+    /// Analyses computed in the run (`kind = "reflection"`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub analysis: Vec<AnalysisSpec>,
 }
 
 /// Properties of the liquid and of the weakly-compressible model.
@@ -544,6 +550,11 @@ impl Scene {
         }
         if let Some(z) = &self.damping {
             z.validate(self)?;
+        }
+        let mut names: Vec<&str> = Vec::new();
+        for (k, a) in self.analysis.iter().enumerate() {
+            a.validate(k, self, &names)?;
+            names.push(&a.name);
         }
         check_positive("output.probe_interval", self.output.probe_interval)?;
         if let Some(v) = self.output.vtk_interval {

@@ -4,7 +4,8 @@
 //! than the channel, a readable paddle file) is checked when the solver builds the
 //! wavemaker (src/wavemaker.rs).
 
-use super::{Scene, check_finite, check_positive, err};
+use super::{ProbeKind, Scene, check_finite, check_positive, err};
+use crate::analysis::reflection::Method;
 use crate::error::Result;
 use serde::{Deserialize, Serialize};
 
@@ -280,6 +281,108 @@ impl DampingSpec {
             return err(format!(
                 "damping.x_end = {b} equals damping.x_start: the zone needs a length"
             ));
+        }
+        Ok(())
+    }
+}
+
+/// Analyses computed in the run.
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq)]
+#[serde(rename_all = "lowercase")]
+pub enum AnalysisKind {
+    /// Incident and reflected waves at one frequency from elevation gauges.
+    Reflection,
+}
+
+/// Most samples an in-run analysis records (window / sample_interval).
+pub const MAX_ANALYSIS_SAMPLES: f64 = 1e6;
+
+/// `[[analysis]]`: computed from the gauges sampled during the run, at the end or on demand
+/// (houle_reflection).
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct AnalysisSpec {
+    pub name: String,
+    pub kind: AnalysisKind,
+    pub method: Method,
+    /// Elevation probe columns (`name`, or `name_i` of an array), along +x.
+    pub gauges: Vec<String>,
+    /// The wave's frequency (Hz).
+    pub frequency: f64,
+    /// [start, end] (s): the steady window; whole periods.
+    pub window: Vec<f64>,
+    /// Seconds between samples; default a twentieth of the period.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sample_interval: Option<f64>,
+}
+
+impl AnalysisSpec {
+    /// The sampling interval (s).
+    pub fn interval(&self) -> f64 {
+        self.sample_interval.unwrap_or(0.05 / self.frequency)
+    }
+
+    pub fn validate(&self, k: usize, scene: &Scene, names: &[&str]) -> Result<()> {
+        let key = |f: &str| format!("analysis[{k}].{f}");
+        if self.name.is_empty() || names.contains(&self.name.as_str()) {
+            return err(format!(
+                "{} = {:?}: must be non-empty and unique",
+                key("name"),
+                self.name
+            ));
+        }
+        check_positive(&key("frequency"), self.frequency)?;
+        if self.window.len() != 2 {
+            return err(format!(
+                "{} = {:?}: must be [start, end]",
+                key("window"),
+                self.window
+            ));
+        }
+        let (a, b) = (self.window[0], self.window[1]);
+        check_finite(&key("window[0]"), a)?;
+        check_finite(&key("window[1]"), b)?;
+        if a < 0.0 || b - a < 1.0 / self.frequency {
+            return err(format!(
+                "{} = [{a}, {b}]: must start at t >= 0 and span at least one period ({} s)",
+                key("window"),
+                1.0 / self.frequency
+            ));
+        }
+        check_positive(&key("sample_interval"), self.interval())?;
+        let samples = (b - a) / self.interval();
+        if samples > MAX_ANALYSIS_SAMPLES {
+            return err(format!(
+                "{}: {samples:.3e} samples over the window (at most {MAX_ANALYSIS_SAMPLES:e})",
+                key("sample_interval")
+            ));
+        }
+        let (lo, hi) = self.method.gauges();
+        if self.gauges.len() < lo || self.gauges.len() > hi {
+            return err(format!(
+                "{} = {:?}: method = \"{}\" takes {}",
+                key("gauges"),
+                self.gauges,
+                self.method.as_str(),
+                if lo == hi {
+                    format!("{lo} gauges")
+                } else {
+                    format!("{lo} or more gauges")
+                }
+            ));
+        }
+        let columns = scene.probe_columns();
+        for g in &self.gauges {
+            if !columns
+                .iter()
+                .any(|c| &c.name == g && c.kind == ProbeKind::Elevation)
+            {
+                return err(format!(
+                    "{} = {:?}: {g:?} is not an elevation probe column",
+                    key("gauges"),
+                    self.gauges
+                ));
+            }
         }
         Ok(())
     }

@@ -170,6 +170,7 @@ impl<const D: usize> Solver<D> {
         let mut warnings = crate::limits::warnings(&scene, scene.end_time);
         let wavemaker = crate::wavemaker::Wavemaker::from_scene(&scene)?;
         let damping = crate::damping::Damping::from_scene(&scene, wavemaker.as_ref())?;
+        let recorders = super::analyses::Recorder::of_scene(&scene)?;
         if let Some(w) = &wavemaker {
             warnings.extend(w.warnings(&scene, scene.end_time));
         }
@@ -253,6 +254,7 @@ impl<const D: usize> Solver<D> {
             scene,
             wavemaker,
             damping,
+            recorders,
         };
         solver.place_piston(0.0);
         if solver.scene.numerics.integrator == IntegratorKind::Rk4 {

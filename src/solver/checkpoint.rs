@@ -74,6 +74,7 @@ impl<const D: usize> Solver<D> {
                 .as_ref()
                 .filter(|w| w.is_host())
                 .map(|w| w.host_state()),
+            analyses: self.recorders.iter().flat_map(|r| r.to_words()).collect(),
         }))
     }
 
@@ -134,6 +135,18 @@ impl<const D: usize> Solver<D> {
         solver.time = c.time;
         if let (Some(w), Some(state)) = (solver.wavemaker.as_mut(), c.wavemaker) {
             w.restore_host_state(&state);
+        }
+        let mut at = 0;
+        for r in solver.recorders.iter_mut() {
+            at += r
+                .restore(&c.analyses[at..])
+                .map_err(|e| bad(format!("its analyses: {e}")))?;
+        }
+        if at != c.analyses.len() {
+            return Err(bad(format!(
+                "{} words of analyses' samples, its scene's analyses take {at}",
+                c.analyses.len()
+            )));
         }
         solver.place_piston(c.time);
         solver.last_dt = c.last_dt;

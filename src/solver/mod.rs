@@ -10,12 +10,15 @@ use crate::terms::{ForceFn, Neighborhood, PairParams};
 use rayon::prelude::*;
 use std::cell::{Cell, RefCell};
 
+mod analyses;
 mod build;
 mod checkpoint;
 mod decomposition;
 mod integrate;
 mod probes;
 mod wave_channel;
+
+pub use analyses::Reflection;
 
 /// Smallest piece of a per-particle loop given to one rayon task (the loops are cheap per
 /// particle; smaller pieces cost more in scheduling than they save).
@@ -118,6 +121,8 @@ pub struct Solver<const D: usize> {
     /// The piston wavemaker and the absorbing zone, when the scene has them.
     wavemaker: Option<crate::wavemaker::Wavemaker>,
     damping: Option<crate::damping::Damping>,
+    /// The samples of the in-run analyses.
+    recorders: Vec<analyses::Recorder>,
 }
 
 impl<const D: usize> Solver<D> {
@@ -561,6 +566,9 @@ impl<const D: usize> Solver<D> {
             if every > 0 && !self.host_slabs && self.stats.steps.is_multiple_of(every) {
                 self.rebalance();
             }
+        }
+        if !self.recorders.is_empty() {
+            self.record_analyses();
         }
         Ok(dt)
     }

@@ -279,6 +279,22 @@ program test_api
     call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'out of range', 'houle_warning_message(n + 1)')
     call check(index_of(name, 'fluid.gravity') > 0, 'message untouched on failure')
 
+    ! ---- the wavemaker driven by the host, and the in-run analyses ----
+    call houle_destroy(small)
+    call houle_create_from_toml(small_scene('0.05', '0.5')//'[wavemaker]'//nl// &
+        'motion = "host"'//nl, small)
+    call houle_step(small, status=st)
+    call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'houle_set_wavemaker', 'a step without the paddle')
+    call houle_set_wavemaker(small, -0.01_c_double, 0.0_c_double, status=st)
+    call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'tank.min[0]', 'houle_set_wavemaker behind the tank')
+    call houle_set_wavemaker(small, 0.001_c_double, 0.01_c_double)
+    call houle_step(small, dt)
+    call houle_get_wavemaker(small, x_lo, x_hi)
+    call check(x_lo == 0.001_c_double + 0.01_c_double*dt .and. x_hi == 0.01_c_double, &
+        'houle_get_wavemaker after a host step')
+    call houle_reflection(small, 'R', value, x_lo, x_hi, status=st)
+    call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'no analysis "R"', 'houle_reflection, no analysis')
+
     call houle_destroy(small)
     call houle_destroy(sim)
     call houle_destroy(sim) ! now a null handle: a no-op

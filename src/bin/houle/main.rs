@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+mod analysis_json;
 mod reflect;
 
 /// Houle: weakly-compressible SPH for coastal engineering. Each subcommand has --help.
@@ -329,6 +330,17 @@ fn run(args: Args) -> Result<(), String> {
     let flushed = probes.as_mut().map_or(Ok(()), Probes::flush);
     if let Err(e) = agree(host, flushed, || "rank 0 could not write probes.csv".into())
         && result.is_ok()
+    {
+        result = Err(e);
+    }
+    let wrote = if root {
+        analysis_json::write(&sim, &args.out)
+    } else {
+        Ok(())
+    };
+    if let Err(e) = agree(host, wrote, || {
+        "rank 0 could not write analysis.json".into()
+    }) && result.is_ok()
     {
         result = Err(e);
     }

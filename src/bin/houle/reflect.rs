@@ -21,7 +21,7 @@ pub enum Method {
 #[command(
     after_help = "The gauges' positions and the depth come from --positions and \
     --depth or, when those are left out, from DIR/scene.toml next to the probes file (which \
-    `houle run` writes): the x of each elevation gauge (arrays included) and fluid.reference_depth; gravity \
+    `houle run` writes): the x of each elevation gauge (arrays included) and the still-water depth (wavemaker.depth, or the top of the highest fluid box above the bottom); gravity \
     from the scene's fluid.gravity (else 9.81 m/s²)."
 )]
 pub struct ReflectArgs {
@@ -44,7 +44,10 @@ pub struct ReflectArgs {
     /// The still-water depth (m).
     #[arg(long, value_parser = super::positive)]
     depth: Option<f64>,
-    /// Print a JSON object (reflection_coefficient, incident_height, reflected_height, ...).
+    /// Print a JSON object (reflection_coefficient, incident_height, reflected_height, and
+    /// incident_amplitude, reflected_amplitude: [re, im] of the complex amplitude A, m, with
+    /// η = Re(A e^{iωt}), at x = 0 for mansard-funke, at the first gauge for goda-suzuki,
+    /// phase 0 for envelope).
     #[arg(long)]
     json: bool,
 }
@@ -131,7 +134,12 @@ fn from_scene(probes: &Path, names: &[String]) -> Result<(Vec<f64>, f64, f64), S
         .map(|c| c * c)
         .sum::<f64>()
         .sqrt();
-    Ok((x, scene.fluid.reference_depth, g))
+    let depth = scene
+        .wavemaker
+        .as_ref()
+        .and_then(|w| w.depth)
+        .unwrap_or_else(|| houle::wavemaker::still_depth(&scene));
+    Ok((x, depth, g))
 }
 
 pub fn run(a: ReflectArgs) -> Result<(), String> {
@@ -185,25 +193,25 @@ pub fn run(a: ReflectArgs) -> Result<(), String> {
         .map(|e| reflection::harmonic(&t, e, omega))
         .collect::<Result<_, _>>()?;
     let k = waves::wavenumber(omega, depth, g);
-    let s = match a.method {
-        Method::GodaSuzuki => reflection::goda_suzuki(amp[0], amp[1], k, x[1] - x[0]),
-        Method::MansardFunke => {
-            reflection::mansard_funke([amp[0], amp[1], amp[2]], [x[0], x[1], x[2]], k)
-        }
-        Method::Envelope => {
-            let moduli: Vec<f64> = amp.iter().map(|c| c.norm()).collect();
-            reflection::envelope(&moduli, &x, k)
-        }
-    }?;
+    let method = match a.method {
+        Method::GodaSuzuki => reflection::Method::GodaSuzuki,
+        Method::MansardFunke => reflection::Method::MansardFunke,
+        Method::Envelope => reflection::Method::Envelope,
+    };
+    let s = reflection::separate(method, &amp, &x, k)?;
     let l = 2.0 * std::f64::consts::PI / k;
     if a.json {
         println!(
-            "{{\"method\": \"{:?}\", \"frequency\": {}, \"wavelength\": {l}, \"reflection_coefficient\": {}, \"incident_height\": {}, \"reflected_height\": {}}}",
+            "{{\"method\": \"{:?}\", \"frequency\": {}, \"wavelength\": {l}, \"reflection_coefficient\": {}, \"incident_height\": {}, \"reflected_height\": {}, \"incident_amplitude\": [{}, {}], \"reflected_amplitude\": [{}, {}]}}",
             a.method,
             a.frequency,
             s.reflection_coefficient(),
             s.incident_height(),
-            s.reflected_height()
+            s.reflected_height(),
+            s.incident.re,
+            s.incident.im,
+            s.reflected.re,
+            s.reflected.im
         );
     } else {
         println!(
