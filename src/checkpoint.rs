@@ -13,7 +13,7 @@
 //! | 40 | time, last dt (f64) |
 //! | 56 | steps, evaluations, pair interactions, ghosts, wall reflections (u64; summed over ranks) |
 //! | 96 | the scene as TOML (L bytes, zero-padded to a multiple of 8) |
-//! | … | with flag 1: the host paddle (6 f64: last displacement and velocity, 1 if a paddle is set for the next step else 0, its time, displacement, velocity) |
+//! | … | with flag 1: the wavemaker's state: W (u64), then W f64 (Wavemaker::state: the host's paddle, or the absorbing paddle and its history) |
 //! | … | ids (n u64, ascending), x (n·dim f64), u (n·dim), ρ (n); then, with flag 0, the previous step's x, u, ρ |
 //! | … | the in-run analyses' samples (A f64: per analysis in scene order, its next sampling time, n, n times, n values per gauge) |
 //! | end − 8 | checksum: FNV-1a over the 64-bit little-endian words of everything before it |
@@ -26,8 +26,8 @@ use crate::error::{HouleError, Result};
 const MAGIC: &[u8; 8] = b"HOULECKP";
 /// The format this build writes (it reads versions 1 and 2; version 1 has no wavemaker).
 pub const FORMAT_VERSION: u32 = 2;
-/// f64 words of the host-driven wavemaker's state.
-pub const WAVEMAKER_WORDS: usize = 6;
+/// Most f64 words of a wavemaker's state.
+pub const MAX_WAVEMAKER_WORDS: u64 = 1 << 24;
 const HEADER: usize = 96;
 
 /// The contents of a checkpoint, independent of the dimension.
@@ -48,8 +48,8 @@ pub struct Checkpoint {
     pub rho: Vec<f64>,
     /// The Verlet integrator's previous step (x, u, ρ), when it carries one.
     pub prev: Option<(Vec<f64>, Vec<f64>, Vec<f64>)>,
-    /// The host-driven wavemaker's state (Wavemaker::host_state), when the scene has one.
-    pub wavemaker: Option<[f64; WAVEMAKER_WORDS]>,
+    /// The wavemaker's state (Wavemaker::state), when it has one.
+    pub wavemaker: Option<Vec<f64>>,
     /// The in-run analyses' samples (Recorder::to_words, one after the other).
     pub analyses: Vec<f64>,
 }
@@ -70,10 +70,10 @@ fn padded(len: usize) -> usize {
 
 /// Words of f64 and u64 after the scene: the wavemaker, ids, x, v, rho, the previous
 /// state and the analyses' samples.
-fn body_words(n: u64, dim: u64, prev: bool, wavemaker: bool, analyses: u64) -> Option<u64> {
+fn body_words(n: u64, dim: u64, prev: bool, wavemaker: Option<u64>, analyses: u64) -> Option<u64> {
     let state = n.checked_mul(2 * dim + 1)?;
     let prev_words = if prev { state } else { 0 };
-    let wm = if wavemaker { WAVEMAKER_WORDS as u64 } else { 0 };
+    let wm = wavemaker.map_or(0, |w| 1 + w);
     n.checked_add(state)?
         .checked_add(prev_words)?
         .checked_add(wm)?
@@ -92,7 +92,7 @@ impl Checkpoint {
             n as u64,
             self.dim as u64,
             self.prev.is_some(),
-            self.wavemaker.is_some(),
+            self.wavemaker.as_ref().map(|w| w.len() as u64),
             self.analyses.len() as u64,
         )
         .expect("sizes");
@@ -115,8 +115,11 @@ impl Checkpoint {
         }
         b.extend_from_slice(self.scene.as_bytes());
         b.resize(HEADER + padded(self.scene.len()), 0);
-        for f in self.wavemaker.iter().flatten() {
-            b.extend_from_slice(&f.to_le_bytes());
+        if let Some(w) = &self.wavemaker {
+            b.extend_from_slice(&(w.len() as u64).to_le_bytes());
+            for f in w {
+                b.extend_from_slice(&f.to_le_bytes());
+            }
         }
         for id in &self.ids {
             b.extend_from_slice(&id.to_le_bytes());
@@ -178,7 +181,25 @@ impl Checkpoint {
         let prev = flags & 1 == 1;
         let has_wavemaker = flags & 2 == 2;
         let (n, scene_len) = (u64_at(24), u64_at(32));
-        let expected = body_words(n, dim as u64, prev, has_wavemaker, analysis_words)
+        let scene_end =
+            (HEADER as u64).saturating_add(padded(scene_len.min(u64::MAX / 2) as usize) as u64);
+        let wavemaker_words = if has_wavemaker {
+            let at = scene_end as usize;
+            if bytes.len() < at + 8 {
+                return bad(format!(
+                    "{} bytes: truncated before the wavemaker's state",
+                    bytes.len()
+                ));
+            }
+            let w = u64_at(at);
+            if w > MAX_WAVEMAKER_WORDS {
+                return bad(format!("a wavemaker state of {w} words (damaged)"));
+            }
+            Some(w)
+        } else {
+            None
+        };
+        let expected = body_words(n, dim as u64, prev, wavemaker_words, analysis_words)
             .and_then(|w| w.checked_mul(8))
             .and_then(|w| w.checked_add(padded(scene_len.min(u64::MAX / 2) as usize) as u64))
             .and_then(|w| w.checked_add(HEADER as u64 + 8));
@@ -211,9 +232,9 @@ impl Checkpoint {
             at += 8 * count;
             words
         };
-        let wavemaker = has_wavemaker.then(|| {
-            let w = take(WAVEMAKER_WORDS);
-            std::array::from_fn(|k| f64::from_bits(w[k]))
+        let wavemaker = wavemaker_words.map(|w| {
+            take(1);
+            take(w as usize).into_iter().map(f64::from_bits).collect()
         });
         let ids = take(n);
         let mut floats =
@@ -315,7 +336,7 @@ mod tests {
             v: f(2 * n),
             rho: f(n),
             prev: prev.then(|| (f(2 * n), f(2 * n), f(n))),
-            wavemaker: prev.then_some([0.1, 0.2, 1.0, 0.3, 0.4, 0.5]),
+            wavemaker: prev.then(|| vec![0.1, 0.2, 1.0, 0.3, 0.4, 0.5]),
             analyses: if prev {
                 vec![1.0, 2.0, 3.0]
             } else {

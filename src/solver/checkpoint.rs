@@ -69,11 +69,7 @@ impl<const D: usize> Solver<D> {
             v,
             rho,
             prev: carry.then(|| state(2 + 2 * D)),
-            wavemaker: self
-                .wavemaker
-                .as_ref()
-                .filter(|w| w.is_host())
-                .map(|w| w.host_state()),
+            wavemaker: self.wavemaker.as_ref().and_then(|w| w.state()),
             analyses: self.recorders.iter().flat_map(|r| r.to_words()).collect(),
         }))
     }
@@ -133,8 +129,9 @@ impl<const D: usize> Solver<D> {
         let root = solver.comm.rank() == 0;
         let share = |v: u64| if root { v } else { 0 };
         solver.time = c.time;
-        if let (Some(w), Some(state)) = (solver.wavemaker.as_mut(), c.wavemaker) {
-            w.restore_host_state(&state);
+        if let (Some(w), Some(state)) = (solver.wavemaker.as_mut(), c.wavemaker.as_ref()) {
+            w.restore_state(state)
+                .map_err(|e| bad(format!("its wavemaker: {e}")))?;
         }
         let mut at = 0;
         for r in solver.recorders.iter_mut() {

@@ -451,24 +451,40 @@ impl Wavemaker {
         Ok(())
     }
 
-    /// The host-driven state for a checkpoint: the last displacement and velocity, then 1
-    /// and the paddle set for the next step (time, displacement, velocity), or 0s.
-    pub fn host_state(&self) -> [f64; crate::checkpoint::WAVEMAKER_WORDS] {
-        let (d, u) = self.last_host;
-        match self.host {
-            Some(h) => [d, u, 1.0, h.time, h.displacement, h.velocity],
-            None => [d, u, 0.0, 0.0, 0.0, 0.0],
+    /// The state a checkpoint keeps, if any: for the host, the last displacement and
+    /// velocity, then 1 and the paddle set for the next step (time, displacement,
+    /// velocity), or 0s. A prescribed motion is a function of time and keeps nothing.
+    pub fn state(&self) -> Option<Vec<f64>> {
+        if !self.is_host() {
+            return None;
         }
+        let (d, u) = self.last_host;
+        Some(match self.host {
+            Some(h) => vec![d, u, 1.0, h.time, h.displacement, h.velocity],
+            None => vec![d, u, 0.0, 0.0, 0.0, 0.0],
+        })
     }
 
-    /// Restores `host_state`.
-    pub fn restore_host_state(&mut self, s: &[f64; crate::checkpoint::WAVEMAKER_WORDS]) {
+    /// Restores `state`.
+    pub fn restore_state(&mut self, s: &[f64]) -> std::result::Result<(), String> {
+        if !self.is_host() || s.len() != 6 {
+            return Err(format!(
+                "a wavemaker state of {} words for a {} paddle",
+                s.len(),
+                if self.is_host() {
+                    "host-driven (6 words)"
+                } else {
+                    "prescribed (none)"
+                }
+            ));
+        }
         self.last_host = (s[0], s[1]);
         self.host = (s[2] == 1.0).then_some(HostPaddle {
             time: s[3],
             displacement: s[4],
             velocity: s[5],
         });
+        Ok(())
     }
 
     /// After a step the host must set the paddle again.
