@@ -26,3 +26,18 @@ ensure_tools() {
         "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${need[@]}"
     fi
 }
+
+# `ensure_files WHO FILE=PKG...` installs PKG when FILE does not exist (e.g. a font).
+ensure_files() {
+    local who=$1
+    shift
+    local spec
+    for spec in "$@"; do
+        [ -e "${spec%%=*}" ] && continue
+        echo "$who: installing ${spec#*=} (for ${spec%%=*})" >&2
+        local sudo=()
+        [ "$(id -u)" -eq 0 ] || sudo=(sudo)
+        "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+        "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${spec#*=}"
+    done
+}

@@ -6,6 +6,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CARGO_TERM_COLOR=never
+. scripts/ensure_tools.sh
+# `houle plot` (tests/plot_cli.rs) labels its axes with DejaVu Sans unless HOULE_FONT is set
+[ -n "${HOULE_FONT:-}" ] || ensure_files test /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf=fonts-dejavu-core
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
 cargo test --release

@@ -287,6 +287,9 @@ pub struct Output {
     /// Seconds between VTK snapshots of the particles; absent means none.
     #[serde(default)]
     pub vtk_interval: Option<f64>,
+    /// The runner draws DIR/probes.png at the end (`houle plot`).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub plot: bool,
 }
 
 /// The MPI decomposition (ignored by a serial simulation).
@@ -315,6 +318,7 @@ impl Default for Output {
         Output {
             probe_interval: default_probe_interval(),
             vtk_interval: None,
+            plot: false,
         }
     }
 }

@@ -10,6 +10,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 mod analysis_json;
+mod plot;
 mod reflect;
 
 /// Houle: weakly-compressible SPH for coastal engineering. Each subcommand has --help.
@@ -34,6 +35,11 @@ enum Command {
     /// Prints the incident and reflected heights and the reflection coefficient (--json:
     /// an object with reflection_coefficient, incident_height, reflected_height).
     Reflect(reflect::ReflectArgs),
+    /// Draws the time series of a probes.csv into a PNG.
+    ///
+    /// Every column but time, or those of --columns, against time; the labels need a
+    /// TrueType font ($HOULE_FONT, else DejaVu Sans of Debian's fonts-dejavu-core).
+    Plot(plot::PlotArgs),
 }
 
 fn positive(v: &str) -> Result<f64, String> {
@@ -338,6 +344,13 @@ fn run(args: Args) -> Result<(), String> {
     } else {
         Ok(())
     };
+    if root && sim.scene().output.plot {
+        // the probes are written; a plot that cannot be drawn is reported, the run stands
+        let png = args.out.join("probes.png");
+        if let Err(e) = plot::plot(&args.out.join("probes.csv"), &png, None, (1200, 700)) {
+            eprintln!("houle: output.plot: {e}");
+        }
+    }
     if let Err(e) = agree(host, wrote, || {
         "rank 0 could not write analysis.json".into()
     }) && result.is_ok()
@@ -531,6 +544,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => run(args),
         Command::Reflect(args) => reflect::run(args),
+        Command::Plot(args) => plot::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,0 +1,104 @@
+//! `houle plot` (issue 11): a probes.csv drawn into a PNG of the size asked for, bad columns
+//! and bad files refused naming them, and the runner's `[output] plot = true`. Needs a
+//! TrueType font (scripts/test.sh installs Debian's fonts-dejavu-core).
+
+use std::path::Path;
+use std::process::Command;
+
+fn houle(args: &[&str]) -> (bool, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_houle"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+/// Width and height from a PNG's IHDR chunk.
+fn png_size(path: &Path) -> (u32, u32) {
+    let b = std::fs::read(path).unwrap();
+    assert_eq!(&b[..8], b"\x89PNG\r\n\x1a\n", "not a PNG");
+    assert_eq!(&b[12..16], b"IHDR");
+    let be = |o: usize| u32::from_be_bytes(b[o..o + 4].try_into().unwrap());
+    (be(16), be(20))
+}
+
+#[test]
+fn houle_plot_draws_a_png_and_names_bad_input() {
+    let dir = std::env::temp_dir().join(format!("houle_plot_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("probes.csv");
+    let mut text = String::from("time,a,b\n");
+    for i in 0..200 {
+        let t = i as f64 * 0.01;
+        text.push_str(&format!("{t},{},{}\n", (7.0 * t).sin(), 0.5 * t));
+    }
+    std::fs::write(&csv, &text).unwrap();
+    let png = dir.join("p.png");
+    let (ok, err) = houle(&[
+        "plot",
+        csv.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+        "--width",
+        "640",
+        "--height",
+        "400",
+    ]);
+    assert!(ok, "{err}");
+    assert_eq!(png_size(&png), (640, 400));
+    let (ok, err) = houle(&[
+        "plot",
+        csv.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+        "--columns",
+        "a,zz",
+    ]);
+    assert!(!ok && err.contains("no column `zz`"), "{err}");
+    std::fs::write(dir.join("bad.csv"), "time,a\n0,1\n0.1,x\n").unwrap();
+    let (ok, err) = houle(&[
+        "plot",
+        dir.join("bad.csv").to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert!(!ok && err.contains("line 3"), "{err}");
+    let (ok, err) = houle(&[
+        "plot",
+        csv.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+        "--width",
+        "10",
+    ]);
+    assert!(!ok && err.contains("--width"), "{err}");
+
+    // the runner draws DIR/probes.png when the scene asks for it
+    let scene = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/wave_channel_regular.toml"
+    ))
+    .unwrap()
+    .replace(
+        "probe_interval = 0.01",
+        "probe_interval = 0.01\nplot = true",
+    );
+    let sp = dir.join("s.toml");
+    std::fs::write(&sp, scene).unwrap();
+    let out = dir.join("run");
+    let (ok, err) = houle(&[
+        "run",
+        sp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--end-time",
+        "0.1",
+        "--quiet",
+    ]);
+    assert!(ok, "{err}");
+    assert_eq!(png_size(&out.join("probes.png")), (1200, 700));
+    std::fs::remove_dir_all(&dir).ok();
+}
