@@ -7,7 +7,8 @@
 #   scripts/wave_validation.sh [DX] [KERNEL] [H_OVER_DX] [FREQUENCIES...]
 #
 # Defaults: dx = 0.01 (depth/dx = 20), gaussian, 1.33, the seed's six frequencies. Runs go
-# to validation/wave/<kernel>_dx<dx>_f<f>/ (an existing result is kept: rerunning resumes);
+# to validation/wave/<kernel>_dx<dx>_f<f>/ (a finished run is kept: rerunning resumes and
+# analyses again);
 # each prints its line of the table, and the JSON sits beside probes.csv.
 #
 # With REFLECTION=1 each run goes on until the wave reflected by the damping zone's
@@ -47,7 +48,7 @@ PY
 )
     end=$t1
     [ -z "${REFLECTION:-}" ] || end=$t3
-    if [ ! -f "$out/result.json" ]; then
+    if [ ! -f "$out/wall_seconds" ]; then
         mkdir -p "$out"
         sed -e "s/^frequency = .*/frequency = $f/" \
             -e "s/^dx = .*/dx = $dx/" \
@@ -62,6 +63,9 @@ PY
         start_s=$(date +%s.%N)
         target/release/houle run "$out/input.toml" --out "$out" --quiet
         echo "$(python3 -c "print(round($(date +%s.%N) - $start_s, 1))")" > "$out/wall_seconds"
+    fi
+    # the analysis of a finished run (always redone: cheap)
+    if true; then
         python3 tools/wave_heights.py "$out" --frequency "$f" --window "$t0,$t1" \
             --json "$out/result.json" > "$out/heights.txt"
         if [ -n "${REFLECTION:-}" ]; then

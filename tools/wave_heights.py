@@ -32,25 +32,29 @@ def biesel(k, h):
     return 2 * (math.cosh(x) - 1) / (math.sinh(x) + x)
 
 
-def fit(t, y, omega):
-    """Least squares of c + a cos wt + b sin wt: (c, a, b)."""
-    s = [[0.0] * 3 for _ in range(3)]
-    r = [0.0] * 3
+def fit(t, y, omega, harmonics=1):
+    """Least squares of c + sum_n (a_n cos n w t + b_n sin n w t), n = 1..harmonics:
+    (c, a_1, b_1, a_2, b_2, ...)."""
+    m = 1 + 2 * harmonics
+    s = [[0.0] * m for _ in range(m)]
+    r = [0.0] * m
     for ti, yi in zip(t, y):
-        b = (1.0, math.cos(omega * ti), math.sin(omega * ti))
-        for p in range(3):
+        b = [1.0]
+        for n in range(1, harmonics + 1):
+            b += [math.cos(n * omega * ti), math.sin(n * omega * ti)]
+        for p in range(m):
             r[p] += b[p] * yi
-            for q in range(3):
+            for q in range(m):
                 s[p][q] += b[p] * b[q]
-    for i in range(3):  # Gaussian elimination (the matrix is SPD)
-        for k in range(i + 1, 3):
-            m = s[k][i] / s[i][i]
-            for l in range(3):
-                s[k][l] -= m * s[i][l]
-            r[k] -= m * r[i]
-    x = [0.0] * 3
-    for i in reversed(range(3)):
-        x[i] = (r[i] - sum(s[i][l] * x[l] for l in range(i + 1, 3))) / s[i][i]
+    for i in range(m):  # Gaussian elimination (the matrix is SPD)
+        for k in range(i + 1, m):
+            f = s[k][i] / s[i][i]
+            for l in range(m):
+                s[k][l] -= f * s[i][l]
+            r[k] -= f * r[i]
+    x = [0.0] * m
+    for i in reversed(range(m)):
+        x[i] = (r[i] - sum(s[i][l] * x[l] for l in range(i + 1, m))) / s[i][i]
     return x
 
 
@@ -73,8 +77,9 @@ def analyse(run, frequency, window, prefix="g"):
     gauges = []
     for i, x in enumerate(xs):
         j = head.index(f"{prefix}_{i}")
-        c, a, b = fit(t, [r[j] for r in sel], omega)
-        gauges.append({"x": x, "mean": c, "height": 2 * math.hypot(a, b), "phase": math.atan2(b, a)})
+        c, a, b, a2, b2 = fit(t, [r[j] for r in sel], omega, 2)
+        gauges.append({"x": x, "mean": c, "height": 2 * math.hypot(a, b), "phase": math.atan2(b, a),
+                       "second_harmonic": math.hypot(a2, b2)})
     # unwrap the phase along the array, fit its slope
     ph = [gauges[0]["phase"]]
     for gg in gauges[1:]:
@@ -112,7 +117,8 @@ def main():
     w = [float(v) for v in a.window.split(",")]
     r = analyse(a.run, a.frequency, w, a.prefix)
     for gg in r["gauges"]:
-        print(f"x = {gg['x']:.4f} m  H = {gg['height']:.6f} m  mean level {gg['mean']:.6f} m")
+        print(f"x = {gg['x']:.4f} m  H = {gg['height']:.6f} m  second harmonic amplitude "
+              f"{gg['second_harmonic']:.6f} m  mean level {gg['mean']:.6f} m")
     print(f"mean H = {r['mean_height']:.6f} m, Biesel {r['biesel_height']:.6f} m "
           f"({100 * (r['mean_height'] / r['biesel_height'] - 1):+.2f} %)")
     print(f"wavelength {r['wavelength']:.4f} m, dispersion relation {r['theory_wavelength']:.4f} m "
