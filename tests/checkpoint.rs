@@ -470,3 +470,66 @@ fn the_wave_channel_restarts_bit_for_bit() {
         let _ = std::fs::remove_dir_all(&d);
     }
 }
+
+/// The wave channel through the runner, in new processes: 0 → 1 s equals 0 → 0.5 s, save,
+/// `houle run --restart` to 1 s, in probes.csv, analysis.json (an in-run analysis whose
+/// window spans the restart) and the final checkpoint, byte for byte.
+#[test]
+fn the_wave_channel_restarts_bit_for_bit_in_new_processes() {
+    let d = dir("runner_wave");
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/wave_channel_regular.toml"
+    ))
+    .unwrap()
+    .replace(
+        "[output]",
+        "[damping]\n[[analysis]]\nname = \"R\"\nkind = \"reflection\"\n\
+         method = \"mansard-funke\"\ngauges = [\"g_0\", \"g_1\", \"g_3\"]\nfrequency = 1.5\n\
+         window = [0.2, 1.0]\n[output]",
+    );
+    let scene = d.join("scene.toml");
+    std::fs::write(&scene, text).unwrap();
+    let (a, b) = (d.join("a"), d.join("b"));
+    runner(&[
+        s(&scene),
+        "--out",
+        s(&a),
+        "--end-time",
+        "1.0",
+        "--checkpoint-interval",
+        "0.5",
+    ]);
+    runner(&[
+        s(&scene),
+        "--out",
+        s(&b),
+        "--end-time",
+        "0.5",
+        "--checkpoint-interval",
+        "0.5",
+    ]);
+    let mid = d.join("mid.houle");
+    std::fs::copy(b.join("checkpoint.houle"), &mid).unwrap();
+    assert!(!Checkpoint::read(&mid).unwrap().analyses.is_empty());
+    runner(&[
+        "--restart",
+        s(&mid),
+        "--out",
+        s(&b),
+        "--end-time",
+        "1.0",
+        "--checkpoint-interval",
+        "0.5",
+    ]);
+    for f in ["probes.csv", "analysis.json", "checkpoint.houle"] {
+        let (x, y) = (
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+        );
+        assert!(x == y, "{f} differs after the restart");
+    }
+    let json = std::fs::read_to_string(a.join("analysis.json")).unwrap();
+    assert!(json.contains("reflection_coefficient"), "{json}");
+    let _ = std::fs::remove_dir_all(&d);
+}

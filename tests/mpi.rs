@@ -436,3 +436,71 @@ fn wave_channel_is_bitwise_serial_on_2_and_3_ranks_with_rebalancing() {
         assert_same(&serial, &m, &format!("wave channel, {ranks} ranks"));
     }
 }
+
+/// The wave channel saved on 3 ranks (a damping zone, an in-run analysis spanning the save)
+/// and restarted on 1 and on 2 ends as the uninterrupted serial run: probes.csv and
+/// analysis.json byte for byte.
+#[test]
+fn wave_channel_checkpoint_on_3_ranks_restarts_on_1_and_2() {
+    let houle = env!("CARGO_BIN_EXE_houle");
+    let text =
+        std::fs::read_to_string(Path::new(ROOT).join("tests/data/wave_channel_regular.toml"))
+            .unwrap()
+            .replace(
+                "[output]",
+                "[damping]\n[[analysis]]\nname = \"R\"\nkind = \"reflection\"\n\
+                 method = \"mansard-funke\"\ngauges = [\"g_0\", \"g_1\", \"g_3\"]\n\
+                 frequency = 1.5\nwindow = [0.2, 1.0]\n[output]",
+            );
+    let sc = tmp("wave_ckpt.toml");
+    std::fs::write(&sc, text).unwrap();
+    let sc = sc.to_str().unwrap();
+    let go = |ranks: usize, out: &Path, args: &[&str]| {
+        let mut c = if ranks == 1 {
+            Command::new(houle)
+        } else {
+            let mut c = mpirun(ranks);
+            c.arg(houle);
+            c
+        };
+        c.arg("run").args(args).arg("--out").arg(out).arg("--quiet");
+        if ranks > 1 {
+            c.arg("--mpi");
+        } else {
+            c.args(["--threads", "1"]);
+        }
+        let o = c.output().unwrap();
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    let (straight, p3) = (tmp("wave_ckpt_straight"), tmp("wave_ckpt_p3"));
+    let ckpt = "--checkpoint-interval";
+    go(1, &straight, &[sc, "--end-time", "1.0", ckpt, "5"]);
+    go(3, &p3, &[sc, "--end-time", "0.5", ckpt, "5"]);
+    for ranks in [1, 2] {
+        let out = tmp(&format!("wave_ckpt_resumed_{ranks}"));
+        std::fs::create_dir_all(&out).unwrap();
+        std::fs::copy(p3.join("probes.csv"), out.join("probes.csv")).unwrap();
+        let from = p3.join("checkpoint.houle");
+        go(
+            ranks,
+            &out,
+            &[
+                "--restart",
+                from.to_str().unwrap(),
+                "--end-time",
+                "1.0",
+                ckpt,
+                "5",
+            ],
+        );
+        for f in ["probes.csv", "analysis.json"] {
+            let want = std::fs::read_to_string(straight.join(f)).unwrap();
+            let got = std::fs::read_to_string(out.join(f)).unwrap();
+            assert!(
+                got == want,
+                "{ranks} rank(s): {f} differs at {}",
+                first_difference(&want, &got)
+            );
+        }
+    }
+}

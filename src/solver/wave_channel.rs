@@ -27,14 +27,9 @@ impl<const D: usize> Solver<D> {
                 .map(|x| -x[0])
                 .fold(f64::NEG_INFINITY, f64::max),
         );
-        let local = match self.wavemaker.as_mut() {
+        let local = match self.wavemaker.as_ref() {
             None => Err("the scene has no [wavemaker]".to_string()),
-            Some(w) => {
-                let before = w.host;
-                let r = w.set_host(self.time, displacement, velocity, first_x);
-                w.host = before;
-                r
-            }
+            Some(w) => w.check_host(displacement, velocity, first_x),
         };
         // the same finite values on every rank (NaN was refused above, on every rank)
         let finite = displacement.is_finite() && velocity.is_finite();

@@ -422,6 +422,23 @@ impl Wavemaker {
         velocity: f64,
         first_x: f64,
     ) -> std::result::Result<(), String> {
+        self.check_host(displacement, velocity, first_x)?;
+        self.host = Some(HostPaddle {
+            time,
+            displacement,
+            velocity,
+        });
+        self.last_host = (displacement, velocity);
+        Ok(())
+    }
+
+    /// Whether `set_host` would accept these values (nothing changes).
+    pub fn check_host(
+        &self,
+        displacement: f64,
+        velocity: f64,
+        first_x: f64,
+    ) -> std::result::Result<(), String> {
         if !self.is_host() {
             return Err("the scene's wavemaker.motion is not \"host\"; houle_set_wavemaker drives only motion = \"host\"".into());
         }
@@ -442,12 +459,6 @@ impl Wavemaker {
                 "displacement = {displacement} m puts the piston at x = {x} m, at or past the first particle (x = {first_x} m)"
             ));
         }
-        self.host = Some(HostPaddle {
-            time,
-            displacement,
-            velocity,
-        });
-        self.last_host = (displacement, velocity);
         Ok(())
     }
 

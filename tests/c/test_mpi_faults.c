@@ -22,7 +22,11 @@
  *       ids of all ranks are a permutation of 0 .. n-1; after a host-imposed uneven
  *       houle_set_slab (on 3 ranks and more, the last slab holds no fluid) every particle
  *       is in its rank's slab, and a few steps give dt, probe values (equal on every rank)
- *       and particles (by id) bitwise equal to a serial simulation's.
+ *       and particles (by id) bitwise equal to a serial simulation's;
+ *   (f) a host-driven wavemaker (tests/data/wave_channel_host.toml's kind, inline): a step
+ *       without houle_set_wavemaker, and values that differ between ranks, give
+ *       HOULE_ERR_INVALID_ARGUMENT on every rank with nothing changed; the same values on
+ *       every rank step, and houle_get_wavemaker reads them back equal everywhere.
  * Every rank runs every case to the end; the ranks' results are summed with
  * MPI_Allreduce and the program fails if any rank failed. A case where the ranks would
  * go different ways (one rank has a handle, another not) aborts the job instead of
@@ -566,6 +570,35 @@ int main(int argc, char **argv)
 
     houle_destroy(ref);
     houle_destroy(sim2); /* collective; before MPI_Finalize */
+    sim2 = NULL;
+
+    /* (f) the host-driven wavemaker under MPI */
+    {
+        static const char *channel =
+            "dim = 2\nend_time = 1.0\n[fluid]\ngravity = [0.0, -9.81]\nreference_depth = 0.2\n"
+            "[numerics]\ndx = 0.02\n[tank]\nmin = [-0.02, 0.0]\nmax = [2.0, 0.4]\n"
+            "walls = [\"left\", \"right\", \"bottom\"]\n[[fluid_box]]\nmin = [0.0, 0.0]\n"
+            "max = [2.0, 0.2]\n[wavemaker]\nmotion = \"host\"\n";
+        double x = 0.0, u = 0.0, both[2], lo_hi[4];
+        int64_t steps = -1;
+        EXPECT(houle_create_mpi_from_toml(channel, world, &sim2), HOULE_OK, NULL);
+        agree_or_abort(sim2 != NULL, "the host-driven channel was created");
+        EXPECT(houle_step(sim2, &dt), HOULE_ERR_INVALID_ARGUMENT, "houle_set_wavemaker");
+        EXPECT(houle_set_wavemaker(sim2, 0.001 * rank, 0.0), HOULE_ERR_INVALID_ARGUMENT,
+               "different paddle values");
+        EXPECT(houle_get_wavemaker(sim2, &x, &u), HOULE_OK, NULL);
+        TRUE(x == 0.0 && u == 0.0);
+        EXPECT(houle_set_wavemaker(sim2, 0.001, 0.01), HOULE_OK, NULL);
+        EXPECT(houle_step(sim2, &dt), HOULE_OK, NULL);
+        EXPECT(houle_step_count(sim2, &steps), HOULE_OK, NULL);
+        TRUE(steps == 1);
+        EXPECT(houle_get_wavemaker(sim2, &x, &u), HOULE_OK, NULL);
+        both[0] = x;
+        both[1] = -x;
+        MPI_Allreduce(both, lo_hi, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+        TRUE(lo_hi[0] == -lo_hi[1] && x == 0.001 + 0.01 * dt);
+        houle_destroy(sim2);
+    }
     free(values);
     free(ref_values);
     free(all_slabs);
