@@ -30,10 +30,14 @@ text = re.sub(r"(?m)^x = \{ start = .*$", "x = { start = 0.5, spacing = 0.0375, 
 # the zone of the default (one wavelength, 0.9161 m), given: the channel without paddle has it too
 text = text.replace("[damping]\n", "[damping]\nx_start = 4.0839\n")
 blocks = text.split("\n\n")
+paddle, gauges, damping = "[wavemaker]", 'kind = "elevation"', "[damping]"
 def without(*heads):
     keep = [b for b in blocks if not any(h in b for h in heads)]
-    return "\n\n".join(keep)
-paddle, gauges, damping = "[wavemaker]", 'kind = "elevation"', "[damping]"
+    t = "\n\n".join(keep)
+    if paddle in heads:
+        # no piston: the left wall at the fluid's end, as the piston's rest was
+        t = t.replace("min = [-0.02, 0.0]", "min = [0.0, 0.0]")
+    return t
 variants = {
     "full": text,
     "no_wavemaker": without(paddle, 'kind = "wavemaker"'),
