@@ -37,13 +37,7 @@ impl Damping {
                     ));
                 };
                 let w = wavemaker.expect("has a target");
-                let g = scene
-                    .fluid
-                    .gravity
-                    .iter()
-                    .map(|g| g * g)
-                    .sum::<f64>()
-                    .sqrt();
+                let g = scene.gravity_norm();
                 let l = waves::wavelength(f, w.depth, g);
                 let x = x_end - l;
                 if x < w.rest {

@@ -238,13 +238,7 @@ pub fn try_vec<T>(n: usize, what: &str) -> Result<Vec<T>> {
 /// a run over `end` seconds.
 pub fn warnings(scene: &Scene, end: f64) -> Vec<String> {
     let mut w = Vec::new();
-    let g = scene
-        .fluid
-        .gravity
-        .iter()
-        .map(|x| x * x)
-        .sum::<f64>()
-        .sqrt();
+    let g = scene.gravity_norm();
     if g < WARN_GRAVITY.0 || g > WARN_GRAVITY.1 {
         w.push(format!(
             "fluid.gravity = {:?}: |g| = {g:.4e} m/s² is outside [{}, {}] (Earth: 9.81); it sets \

@@ -573,7 +573,20 @@ impl Scene {
 
     /// Speed of sound c0 (m/s).
     pub fn sound_speed(&self) -> f64 {
-        let g = self.fluid.gravity.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let g = self.gravity_norm();
         self.fluid.sound_speed_factor * (2.0 * g * self.fluid.reference_depth).sqrt()
+    }
+
+    /// |g| (m/s²).
+    pub fn gravity_norm(&self) -> f64 {
+        self.fluid.gravity.iter().map(|x| x * x).sum::<f64>().sqrt()
+    }
+
+    /// The depth the wave theory uses: the wavemaker's `depth`, else the still-water depth.
+    pub fn wave_depth(&self) -> f64 {
+        self.wavemaker
+            .as_ref()
+            .and_then(|w| w.depth)
+            .unwrap_or_else(|| crate::wavemaker::still_depth(self))
     }
 }

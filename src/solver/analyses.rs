@@ -37,18 +37,8 @@ impl Recorder {
     /// spacings for the wave's wavelength.
     pub fn of_scene(scene: &Scene) -> Result<Vec<Recorder>> {
         let columns = scene.probe_columns();
-        let g = scene
-            .fluid
-            .gravity
-            .iter()
-            .map(|c| c * c)
-            .sum::<f64>()
-            .sqrt();
-        let depth = scene
-            .wavemaker
-            .as_ref()
-            .and_then(|w| w.depth)
-            .unwrap_or_else(|| crate::wavemaker::still_depth(scene));
+        let g = scene.gravity_norm();
+        let depth = scene.wave_depth();
         scene
             .analysis
             .iter()

@@ -96,16 +96,6 @@ pub fn still_depth(scene: &Scene) -> f64 {
         - scene.tank.min[up]
 }
 
-fn gravity(scene: &Scene) -> f64 {
-    scene
-        .fluid
-        .gravity
-        .iter()
-        .map(|g| g * g)
-        .sum::<f64>()
-        .sqrt()
-}
-
 /// SplitMix64: a 64-bit generator of integer operations only.
 struct SplitMix64(u64);
 
@@ -166,7 +156,7 @@ impl Wavemaker {
         let Some(spec) = &scene.wavemaker else {
             return Ok(None);
         };
-        let g = gravity(scene);
+        let g = scene.gravity_norm();
         let depth = spec.depth.unwrap_or_else(|| still_depth(scene));
         if depth.is_nan() || depth <= 0.0 {
             return scene_err(format!(
@@ -522,7 +512,7 @@ impl Wavemaker {
         let d = self.depth;
         let dx = scene.numerics.dx;
         if let Some((h, f)) = self.target {
-            let g = gravity(scene);
+            let g = scene.gravity_norm();
             let k = waves::wavenumber(2.0 * PI * f, d, g);
             let l = 2.0 * PI / k;
             let what = if matches!(self.motion, Motion::Regular { .. }) {

@@ -127,18 +127,8 @@ fn from_scene(probes: &Path, names: &[String]) -> Result<(Vec<f64>, f64, f64), S
                 ))
         })
         .collect::<Result<_, _>>()?;
-    let g = scene
-        .fluid
-        .gravity
-        .iter()
-        .map(|c| c * c)
-        .sum::<f64>()
-        .sqrt();
-    let depth = scene
-        .wavemaker
-        .as_ref()
-        .and_then(|w| w.depth)
-        .unwrap_or_else(|| houle::wavemaker::still_depth(&scene));
+    let g = scene.gravity_norm();
+    let depth = scene.wave_depth();
     Ok((x, depth, g))
 }
 
