@@ -150,11 +150,12 @@ impl<const D: usize> Solver<D> {
             c0,
             mass,
             alpha,
+            nu: 0.0,
             delta,
             eos,
             gravity,
         };
-        let force = terms::select::<D>(viscous, delta > 0.0);
+        let force = terms::select::<D>(&pp);
         (kernel, pp, force, dt_visc)
     }
 

@@ -6,10 +6,9 @@
 
 #![cfg(target_arch = "x86_64")]
 
-use super::{
-    LANES, Neighborhood, OutPtr, PairParams, PairRows, drive, molteni2009_diffusion,
-    monaghan1992_viscosity,
-};
+use super::lanes::V4;
+use super::pair::{self, Consts, Pair, Terms};
+use super::{LANES, Neighborhood, OutPtr, PairParams, PairRows, drive};
 use std::arch::x86_64::*;
 
 #[inline(always)]
@@ -24,7 +23,7 @@ unsafe fn hsum(v: __m256d) -> f64 {
 /// `out` must have (D + 1) * stride entries, and no other task may touch the slots of the
 /// columns x0..x1.
 #[target_feature(enable = "avx2,fma,popcnt")]
-pub unsafe fn run<const VISC: bool, const DIFF: bool>(
+pub unsafe fn run<T: Terms>(
     pp: &PairParams<2>,
     nb: &Neighborhood<2>,
     rho: &[f64],
@@ -36,7 +35,7 @@ pub unsafe fn run<const VISC: bool, const DIFF: bool>(
     let (tscale, tdata) = pp.table.raw();
     let stride = nb.stride;
     let lane_idx = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
-    let mut k = Avx::<VISC, DIFF> {
+    let mut k = Avx::<T> {
         tbase: tdata as *const f64,
         px: nb.comp(0).as_ptr(),
         py: nb.comp(1).as_ptr(),
@@ -44,7 +43,7 @@ pub unsafe fn run<const VISC: bool, const DIFF: bool>(
         pvy: nb.comp(3).as_ptr(),
         pvol: nb.comp(4).as_ptr(),
         pp: nb.comp(5).as_ptr(),
-        prho: if VISC || DIFF {
+        prho: if T::RHO {
             nb.comp(6).as_ptr()
         } else {
             std::ptr::null()
@@ -58,20 +57,18 @@ pub unsafe fn run<const VISC: bool, const DIFF: bool>(
         gravity: [pp.gravity[0], pp.gravity[1]],
         vscale: _mm256_set1_pd(tscale),
         vs2: _mm256_set1_pd(pp.s2),
-        vh: _mm256_set1_pd(pp.h),
-        veta2: _mm256_set1_pd(0.01 * pp.h * pp.h),
-        vvsm: _mm256_set1_pd(pp.mass * monaghan1992_viscosity::scale(pp.mass, pp.alpha, pp.c0)),
+        consts: Consts::new(pp),
         inv_mass: 1.0 / pp.mass,
-        vds: _mm256_set1_pd(molteni2009_diffusion::scale(pp.delta, pp.h, pp.c0)),
         vnf: _mm_set1_epi32(nb.nf as i32),
         masks: std::array::from_fn(|k| {
             _mm256_cmp_pd::<_CMP_LT_OQ>(lane_idx, _mm256_set1_pd(k as f64))
         }),
+        _terms: std::marker::PhantomData,
     };
     drive(&mut k, &nb.grid, nb.nf as u32, x0, x1)
 }
 
-struct Avx<'a, const VISC: bool, const DIFF: bool> {
+struct Avx<'a, T: Terms> {
     tbase: *const f64,
     px: *const f64,
     py: *const f64,
@@ -89,15 +86,12 @@ struct Avx<'a, const VISC: bool, const DIFF: bool> {
     gravity: [f64; 2],
     vscale: __m256d,
     vs2: __m256d,
-    vh: __m256d,
-    veta2: __m256d,
-    /// mass times the viscous scale
-    vvsm: __m256d,
+    consts: Consts<V4>,
     inv_mass: f64,
-    vds: __m256d,
     vnf: __m128i,
     /// masks[k]: the first k lanes valid (k = 1..3 for a range's last, partial group)
     masks: [__m256d; LANES + 1],
+    _terms: std::marker::PhantomData<T>,
 }
 
 struct Pass {
@@ -115,7 +109,7 @@ struct Pass {
     sc: __m256d,
 }
 
-impl<const VISC: bool, const DIFF: bool> Avx<'_, VISC, DIFF> {
+impl<T: Terms> Avx<'_, T> {
     /// The pairs of p.i with the 4 slots j..j + 4 (`FULL`) or with those of them that
     /// `valid` marks (the last, partial group of a range).
     #[inline(always)]
@@ -164,51 +158,52 @@ impl<const VISC: bool, const DIFF: bool> Avx<'_, VISC, DIFF> {
             let tbv = _mm256_unpackhi_pd(lo, hi);
             // masked lanes (past the range, or beyond the support) give exact zeros
             let f = _mm256_and_pd(_mm256_fmadd_pd(tbv, frac, ta), inside);
-            // w = F vol_i vol_j: the pair's common factor, the same on both sides
-            let w = _mm256_mul_pd(_mm256_mul_pd(f, _mm256_loadu_pd(self.pvol.add(j))), p.vol);
-            let mut q = _mm256_mul_pd(w, _mm256_add_pd(p.p, _mm256_loadu_pd(self.pp.add(j))));
             let dvx = _mm256_sub_pd(p.vx, _mm256_loadu_pd(self.pvx.add(j)));
             let dvy = _mm256_sub_pd(p.vy, _mm256_loadu_pd(self.pvy.add(j)));
-            let dvdx = _mm256_fmadd_pd(dvy, dy, _mm256_mul_pd(dvx, dx));
-            let rhoj = if VISC || DIFF {
-                _mm256_loadu_pd(self.prho.add(j))
-            } else {
-                _mm256_setzero_pd()
+            let pair = Pair {
+                f: V4(f),
+                // w = F vol_i vol_j: the pair's common factor, the same on both sides
+                w: V4(_mm256_mul_pd(
+                    _mm256_mul_pd(f, _mm256_loadu_pd(self.pvol.add(j))),
+                    p.vol,
+                )),
+                r2: V4(r2),
+                psum: V4(_mm256_add_pd(p.p, _mm256_loadu_pd(self.pp.add(j)))),
+                dvdx: V4(_mm256_fmadd_pd(dvy, dy, _mm256_mul_pd(dvx, dx))),
+                rho_i: V4(p.vrho),
+                rho_j: V4(if T::RHO {
+                    _mm256_loadu_pd(self.prho.add(j))
+                } else {
+                    _mm256_setzero_pd()
+                }),
             };
-            if VISC {
-                let den = _mm256_mul_pd(_mm256_add_pd(r2, self.veta2), _mm256_add_pd(p.vrho, rhoj));
-                let mu = _mm256_div_pd(
-                    _mm256_mul_pd(self.vh, _mm256_min_pd(dvdx, _mm256_setzero_pd())),
-                    den,
-                );
-                q = _mm256_fnmadd_pd(_mm256_mul_pd(f, mu), self.vvsm, q);
-            }
-            let d = if DIFF {
-                _mm256_mul_pd(self.vds, _mm256_sub_pd(rhoj, p.vrho))
-            } else {
-                _mm256_setzero_pd()
-            };
+            let t = pair::terms::<T, V4>(&self.consts, &pair);
+            let (q, lam) = (t.q.0, t.lam.0);
             if OWN {
                 p.sax = _mm256_fmadd_pd(q, dx, p.sax);
                 p.say = _mm256_fmadd_pd(q, dy, p.say);
-                p.sc = if DIFF {
-                    _mm256_fmadd_pd(w, _mm256_fmadd_pd(p.vrho, dvdx, d), p.sc)
-                } else {
-                    _mm256_fmadd_pd(w, dvdx, p.sc)
-                };
+                if T::LAMINAR {
+                    p.sax = _mm256_fnmadd_pd(lam, dvx, p.sax);
+                    p.say = _mm256_fnmadd_pd(lam, dvy, p.say);
+                }
+                p.sc = pair::own_continuity::<T, V4>(&pair, &t, V4(p.sc)).0;
                 cnt += (m as u32).count_ones();
             }
             if SCAT {
-                let t = q;
-                let c = if DIFF {
-                    _mm256_mul_pd(w, _mm256_fmsub_pd(rhoj, dvdx, d))
-                } else {
-                    _mm256_mul_pd(w, dvdx)
+                let c = pair::neighbour_continuity::<T, V4>(&pair, &t).0;
+                // j's momentum sum: -(q r_ij - λ u_ij), in the portable loop's order
+                let upd = |o: __m256d, d: __m256d, dv: __m256d| {
+                    let o = _mm256_fnmadd_pd(q, d, o);
+                    if T::LAMINAR {
+                        _mm256_fmadd_pd(lam, dv, o)
+                    } else {
+                        o
+                    }
                 };
                 let (ox, oy, oc) = (self.mx.add(j), self.my.add(j), self.mc.add(j));
                 if FULL {
-                    _mm256_storeu_pd(ox, _mm256_fnmadd_pd(t, dx, _mm256_loadu_pd(ox)));
-                    _mm256_storeu_pd(oy, _mm256_fnmadd_pd(t, dy, _mm256_loadu_pd(oy)));
+                    _mm256_storeu_pd(ox, upd(_mm256_loadu_pd(ox), dx, dvx));
+                    _mm256_storeu_pd(oy, upd(_mm256_loadu_pd(oy), dy, dvy));
                     _mm256_storeu_pd(oc, _mm256_add_pd(_mm256_loadu_pd(oc), c));
                 } else {
                     // the last, partial group: never touch slots past the range
@@ -217,8 +212,8 @@ impl<const VISC: bool, const DIFF: bool> Avx<'_, VISC, DIFF> {
                     let lx = _mm256_maskload_pd(ox, vm);
                     let ly = _mm256_maskload_pd(oy, vm);
                     let lc = _mm256_maskload_pd(oc, vm);
-                    _mm256_maskstore_pd(ox, vm, _mm256_fnmadd_pd(t, dx, lx));
-                    _mm256_maskstore_pd(oy, vm, _mm256_fnmadd_pd(t, dy, ly));
+                    _mm256_maskstore_pd(ox, vm, upd(lx, dx, dvx));
+                    _mm256_maskstore_pd(oy, vm, upd(ly, dy, dvy));
                     _mm256_maskstore_pd(oc, vm, _mm256_add_pd(lc, c));
                 }
                 // owned neighbours j count this pair on their side
@@ -253,7 +248,7 @@ impl<const VISC: bool, const DIFF: bool> Avx<'_, VISC, DIFF> {
     }
 }
 
-impl<const VISC: bool, const DIFF: bool> PairRows for Avx<'_, VISC, DIFF> {
+impl<T: Terms> PairRows for Avx<'_, T> {
     type Pass = Pass;
 
     #[inline(always)]
@@ -272,7 +267,7 @@ impl<const VISC: bool, const DIFF: bool> PairRows for Avx<'_, VISC, DIFF> {
     fn begin(&self, i: usize, own: bool) -> Pass {
         // SAFETY: i is a packed slot; AVX is enabled in the caller.
         unsafe {
-            let rho = if VISC || DIFF {
+            let rho = if T::RHO {
                 *self.prho.add(i)
             } else if own {
                 self.rho_own[self.order_slice[i] as usize]
@@ -321,7 +316,7 @@ impl<const VISC: bool, const DIFF: bool> PairRows for Avx<'_, VISC, DIFF> {
             *self.my.add(i) = self.gravity[1] - my * self.inv_mass;
             let c = *self.mc.add(i) + hsum(p.sc);
             let vol = *self.pvol.add(i);
-            *self.mc.add(i) = if DIFF { c / vol } else { c * p.rho / vol };
+            *self.mc.add(i) = pair::density_rate::<T>(c, p.rho, vol);
         }
     }
 }

@@ -7,20 +7,26 @@
 //! common factor w = F V_i V_j (∇W_ij = F r_ij, V = m/ρ, one particle mass m):
 //!   du_i/dt = g - (1/m) Σ_j w (p_i + p_j) r_ij,   dρ_i/dt = (ρ_i/V_i) Σ_j w u_ij·r_ij,
 //! and j receives the same terms with r_ji = -r_ij (see `drive` for the order of the sums).
-//! The loop is generic over const flags, and `select` picks the monomorphised variant
-//! once, when the simulation is built: a scene without viscosity never computes a viscous
-//! term.
+//! The loop is generic over the set of terms (`pair::Terms`), each term's formula written
+//! once, over `lanes::Lanes`, for the portable loop and the AVX2 one; `select` picks the
+//! compiled variant once, when the simulation is built: a scene without viscosity never
+//! computes a viscous term.
 
 #[cfg(target_arch = "x86_64")]
 pub mod avx2_2d;
+pub mod lanes;
 pub mod molteni2009_diffusion;
 pub mod monaghan1992_viscosity;
+pub mod morris1997_laminar;
+pub mod pair;
+mod portable;
 
 use crate::boundary::{Source, Walls};
 use crate::eos::Tait;
 use crate::kernel::GradTable;
 use crate::neighbors::{Grid, Vect};
 use crate::parallel::Halo;
+use pair::Terms;
 use rayon::prelude::*;
 
 /// Constants of the pair loop.
@@ -32,7 +38,11 @@ pub struct PairParams<const D: usize> {
     pub h: f64,
     pub c0: f64,
     pub mass: f64,
+    /// artificial viscosity α (0: off)
     pub alpha: f64,
+    /// laminar kinematic viscosity ν, m²/s (0: off)
+    pub nu: f64,
+    /// density diffusion δ (0: off)
     pub delta: f64,
     pub eos: Tait,
     pub gravity: Vect<D>,
@@ -398,19 +408,38 @@ pub fn simd_available() -> bool {
     }
 }
 
-/// Picks the pair loop for the terms the scene uses (and the CPU's vector width).
-pub fn select<const D: usize>(viscous: bool, diffusive: bool) -> ForceFn<D> {
-    let avx = simd_available();
-    match (viscous, diffusive, avx) {
-        (false, false, false) => forces::<D, false, false, false>,
-        (true, false, false) => forces::<D, true, false, false>,
-        (false, true, false) => forces::<D, false, true, false>,
-        (true, true, false) => forces::<D, true, true, false>,
-        (false, false, true) => forces::<D, false, false, true>,
-        (true, false, true) => forces::<D, true, false, true>,
-        (false, true, true) => forces::<D, false, true, true>,
-        (true, true, true) => forces::<D, true, true, true>,
+/// Picks the pair loop compiled for the terms `pp` switches on (a coefficient above zero)
+/// and the CPU's vector width: one level of choice per term (see `pair`).
+pub fn select<const D: usize>(pp: &PairParams<D>) -> ForceFn<D> {
+    fn artificial<const D: usize>(pp: &PairParams<D>) -> ForceFn<D> {
+        if pp.alpha > 0.0 {
+            laminar::<D, true>(pp)
+        } else {
+            laminar::<D, false>(pp)
+        }
     }
+    fn laminar<const D: usize, const A: bool>(pp: &PairParams<D>) -> ForceFn<D> {
+        if pp.nu > 0.0 {
+            diffusion::<D, A, true>(pp)
+        } else {
+            diffusion::<D, A, false>(pp)
+        }
+    }
+    fn diffusion<const D: usize, const A: bool, const L: bool>(pp: &PairParams<D>) -> ForceFn<D> {
+        if pp.delta > 0.0 {
+            vector::<D, pair::With<A, L, true>>()
+        } else {
+            vector::<D, pair::With<A, L, false>>()
+        }
+    }
+    fn vector<const D: usize, T: Terms>() -> ForceFn<D> {
+        if simd_available() {
+            forces::<D, T, true>
+        } else {
+            forces::<D, T, false>
+        }
+    }
+    artificial(pp)
 }
 
 /// One pass over the pairs of a chunk of columns, implemented by the portable loop and the
@@ -526,7 +555,7 @@ fn chunks<const D: usize>(grid: &Grid<D>, lo: usize, hi: usize, n: usize) -> Vec
 
 /// Accelerations and density rates of the owned particles, by the symmetric pair loop over
 /// chunks of columns in parallel (see `drive`).
-fn forces<const D: usize, const VISC: bool, const DIFF: bool, const AVX: bool>(
+fn forces<const D: usize, T: Terms, const AVX: bool>(
     pp: &PairParams<D>,
     nb: &mut Neighborhood<D>,
     rho: &[f64],
@@ -565,7 +594,7 @@ fn forces<const D: usize, const VISC: bool, const DIFF: bool, const AVX: bool>(
                         // SAFETY: AVX is true only when `simd_available()` found avx2 and fma;
                         // D == 2, so the cast is an identity; chunks write disjoint slots.
                         return unsafe {
-                            avx2_2d::run::<VISC, DIFF>(
+                            avx2_2d::run::<T>(
                                 &*(pp as *const PairParams<D> as *const PairParams<2>),
                                 &*(nb as *const Neighborhood<D> as *const Neighborhood<2>),
                                 rho,
@@ -576,228 +605,14 @@ fn forces<const D: usize, const VISC: bool, const DIFF: bool, const AVX: bool>(
                         };
                     }
                     // SAFETY: as above.
-                    return unsafe { run_avx2::<D, VISC, DIFF>(pp, nb, rho, ptr, x0, x1) };
+                    return unsafe { portable::run_avx2::<D, T>(pp, nb, rho, ptr, x0, x1) };
                 }
-                run::<D, VISC, DIFF>(pp, nb, rho, ptr, x0, x1)
+                portable::run::<D, T>(pp, nb, rho, ptr, x0, x1)
             })
             .sum()
     };
     nb.out = out;
     pairs
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn run_avx2<const D: usize, const VISC: bool, const DIFF: bool>(
-    pp: &PairParams<D>,
-    nb: &Neighborhood<D>,
-    rho: &[f64],
-    out: OutPtr,
-    x0: usize,
-    x1: usize,
-) -> u64 {
-    run::<D, VISC, DIFF>(pp, nb, rho, out, x0, x1)
-}
-
-#[inline(always)]
-fn run<const D: usize, const VISC: bool, const DIFF: bool>(
-    pp: &PairParams<D>,
-    nb: &Neighborhood<D>,
-    rho: &[f64],
-    out: OutPtr,
-    x0: usize,
-    x1: usize,
-) -> u64 {
-    let mut k = Portable::<D, VISC, DIFF> {
-        pp,
-        nb,
-        rho,
-        out: out.0,
-        stride: nb.stride,
-        order: nb.grid.order_padded(),
-        nf: nb.nf as u32,
-        visc_scale_mass: pp.mass * monaghan1992_viscosity::scale(pp.mass, pp.alpha, pp.c0),
-        diff_scale: molteni2009_diffusion::scale(pp.delta, pp.h, pp.c0),
-        eta2: 0.01 * pp.h * pp.h,
-    };
-    drive(&mut k, &nb.grid, nb.nf as u32, x0, x1)
-}
-
-/// The portable pair loop (any D), LANES candidates at a time.
-struct Portable<'a, const D: usize, const VISC: bool, const DIFF: bool> {
-    pp: &'a PairParams<D>,
-    nb: &'a Neighborhood<D>,
-    rho: &'a [f64],
-    out: *mut f64,
-    stride: usize,
-    order: &'a [u32],
-    nf: u32,
-    /// mass times the viscous scale
-    visc_scale_mass: f64,
-    diff_scale: f64,
-    eta2: f64,
-}
-
-struct PortablePass<const D: usize> {
-    i: usize,
-    x: [f64; D],
-    v: [f64; D],
-    p: f64,
-    vol: f64,
-    rho: f64,
-    sa: [[f64; LANES]; D],
-    sc: [f64; LANES],
-}
-
-#[allow(clippy::needless_range_loop)]
-impl<const D: usize, const VISC: bool, const DIFF: bool> PairRows for Portable<'_, D, VISC, DIFF> {
-    type Pass = PortablePass<D>;
-
-    #[inline(always)]
-    fn zero(&mut self, a: usize, b: usize) {
-        for c in 0..=D {
-            for s in a..b {
-                // SAFETY: s < stride; slots a..b belong to this chunk.
-                unsafe { *self.out.add(c * self.stride + s) = 0.0 };
-            }
-        }
-    }
-
-    #[inline(always)]
-    fn begin(&self, i: usize, own: bool) -> PortablePass<D> {
-        let nb = self.nb;
-        let rho = if VISC || DIFF {
-            nb.comp(2 * D + 2)[i]
-        } else if own {
-            self.rho[self.order[i] as usize]
-        } else {
-            f64::NAN
-        };
-        PortablePass {
-            i,
-            x: std::array::from_fn(|k| nb.comp(k)[i]),
-            v: std::array::from_fn(|k| nb.comp(D + k)[i]),
-            p: nb.comp(2 * D + 1)[i],
-            vol: nb.comp(2 * D)[i],
-            rho,
-            sa: [[0.0; LANES]; D],
-            sc: [0.0; LANES],
-        }
-    }
-
-    #[inline(always)]
-    fn row(
-        &mut self,
-        p: &mut PortablePass<D>,
-        a: usize,
-        b: usize,
-        own: bool,
-        scatter: bool,
-    ) -> u64 {
-        let nb = self.nb;
-        let table = &self.pp.table;
-        let s2 = self.pp.s2;
-        let h = self.pp.h;
-        let pvol = nb.comp(2 * D);
-        let pp_ = nb.comp(2 * D + 1);
-        let mut cnt = 0u64;
-        let mut j = a;
-        while j < b {
-            let mut dx = [[0.0f64; LANES]; D];
-            let mut r2 = [0.0f64; LANES];
-            for kk in 0..D {
-                let xs = &nb.comp(kk)[j..j + LANES];
-                for l in 0..LANES {
-                    dx[kk][l] = p.x[kk] - xs[l];
-                    r2[l] = dx[kk][l].mul_add(dx[kk][l], r2[l]);
-                }
-            }
-            let mut inside = [false; LANES];
-            for l in 0..LANES {
-                inside[l] = j + l < b && r2[l] < s2;
-            }
-            if !inside.iter().any(|&t| t) {
-                j += LANES;
-                continue;
-            }
-            for l in 0..LANES {
-                if !inside[l] {
-                    continue;
-                }
-                let s = j + l;
-                let f = table.eval(r2[l]);
-                // w = F vol_i vol_j: the pair's common factor, the same on both sides
-                let w = (f * pvol[s]) * p.vol;
-                let mut q = w * (p.p + pp_[s]);
-                let mut dvdx = 0.0;
-                for kk in 0..D {
-                    dvdx = (p.v[kk] - nb.comp(D + kk)[s]).mul_add(dx[kk][l], dvdx);
-                }
-                let rhoj = if VISC || DIFF {
-                    nb.comp(2 * D + 2)[s]
-                } else {
-                    0.0
-                };
-                if VISC {
-                    let mu = h * dvdx.min(0.0) / ((r2[l] + self.eta2) * (p.rho + rhoj));
-                    q = (-(f * mu)).mul_add(self.visc_scale_mass, q);
-                }
-                let d = if DIFF {
-                    self.diff_scale * (rhoj - p.rho)
-                } else {
-                    0.0
-                };
-                if own {
-                    for kk in 0..D {
-                        p.sa[kk][l] = q.mul_add(dx[kk][l], p.sa[kk][l]);
-                    }
-                    p.sc[l] = if DIFF {
-                        w.mul_add(p.rho.mul_add(dvdx, d), p.sc[l])
-                    } else {
-                        w.mul_add(dvdx, p.sc[l])
-                    };
-                    cnt += 1;
-                }
-                if scatter {
-                    let c = if DIFF {
-                        w * rhoj.mul_add(dvdx, -d)
-                    } else {
-                        w * dvdx
-                    };
-                    // SAFETY: s is a slot of this chunk (scatter is set only for them).
-                    unsafe {
-                        for kk in 0..D {
-                            let o = self.out.add(kk * self.stride + s);
-                            *o = (-q).mul_add(dx[kk][l], *o);
-                        }
-                        let o = self.out.add(D * self.stride + s);
-                        *o += c;
-                    }
-                    cnt += (self.order[s] < self.nf) as u64;
-                }
-            }
-            j += LANES;
-        }
-        cnt
-    }
-
-    #[inline(always)]
-    fn finish(&mut self, p: PortablePass<D>) {
-        let hsum = |s: &[f64; LANES]| (s[0] + s[1]) + (s[2] + s[3]);
-        let i = p.i;
-        let inv_mass = 1.0 / self.pp.mass;
-        // SAFETY: i is an owned slot of this chunk.
-        unsafe {
-            for kk in 0..D {
-                let o = self.out.add(kk * self.stride + i);
-                let m = *o + hsum(&p.sa[kk]);
-                *o = self.pp.gravity[kk] - m * inv_mass;
-            }
-            let o = self.out.add(D * self.stride + i);
-            let c = *o + hsum(&p.sc);
-            *o = if DIFF { c / p.vol } else { c * p.rho / p.vol };
-        }
-    }
 }
 
 #[cfg(test)]
@@ -884,6 +699,7 @@ mod tests {
                 c0,
                 mass,
                 alpha: if visc { 0.05 } else { 0.0 },
+                nu: 0.0,
                 delta: if diff { 0.1 } else { 0.0 },
                 eos,
                 gravity: Vect::<D>::from_fn(|k, _| if k == D - 1 { -9.81 } else { 0.0 }),
@@ -943,13 +759,13 @@ mod tests {
                 scale.push((a_abs + 9.81, d_abs + 1e-300));
             }
             let mut variants: Vec<ForceFn<D>> = vec![match (visc, diff) {
-                (false, false) => forces::<D, false, false, false>,
-                (true, false) => forces::<D, true, false, false>,
-                (false, true) => forces::<D, false, true, false>,
-                (true, true) => forces::<D, true, true, false>,
+                (false, false) => forces::<D, pair::With<false, false, false>, false>,
+                (true, false) => forces::<D, pair::With<true, false, false>, false>,
+                (false, true) => forces::<D, pair::With<false, false, true>, false>,
+                (true, true) => forces::<D, pair::With<true, false, true>, false>,
             }];
             if simd_available() {
-                variants.push(select::<D>(visc, diff));
+                variants.push(select::<D>(&pp));
             }
             for (vi, force) in variants.into_iter().enumerate() {
                 for threads in [1, 3] {

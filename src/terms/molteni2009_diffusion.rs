@@ -1,8 +1,32 @@
 //! delta-SPH density diffusion of Molteni & Colagrossi (2009):
 //! dρ_i/dt += δ h c0 Σ_j ψ_ji · ∇W_ij V_j, ψ_ji = 2 (ρ_j - ρ_i) (x_j - x_i) / |x_j - x_i|².
 //! With ∇W_ij = F (x_i - x_j) the pair term is -2 (ρ_j - ρ_i) F V_j.
+//!
+//! In the pair loop the continuity sum of i then takes the form
+//! Σ_j w (ρ_i u_ij·r_ij + d_ij) / V_i, with d_ij = `scale` (ρ_j - ρ_i) and w = F V_i V_j,
+//! and j's the same with ρ_j and d_ji = -d_ij.
 
-/// (ρ_j - ρ_i) F V_j; the loop multiplies the sum by `scale`.
+use super::lanes::Lanes;
+
+/// d_ij = s (ρ_j - ρ_i), s = `scale`.
+#[inline(always)]
+pub fn difference<L: Lanes>(s: L, rho_i: L, rho_j: L) -> L {
+    s.mul(rho_j.sub(rho_i))
+}
+
+/// i's continuity sum plus the pair's term: sum + w (ρ_i u_ij·r_ij + d_ij).
+#[inline(always)]
+pub fn own<L: Lanes>(w: L, dvdx: L, rho_i: L, d: L, sum: L) -> L {
+    w.mul_add(rho_i.mul_add(dvdx, d), sum)
+}
+
+/// The pair's term in j's continuity sum: w (ρ_j u_ij·r_ij - d_ij).
+#[inline(always)]
+pub fn neighbour<L: Lanes>(w: L, dvdx: L, rho_j: L, d: L) -> L {
+    w.mul(rho_j.mul_sub(dvdx, d))
+}
+
+/// (ρ_j - ρ_i) F V_j, plainly (the tests' reference).
 #[inline(always)]
 pub fn pair(rho_i: f64, rho_j: f64, f: f64, vol_j: f64) -> f64 {
     (rho_j - rho_i) * f * vol_j

@@ -2,10 +2,41 @@
 //! Π_ij = -α c0 μ_ij / ρ̄_ij for approaching pairs, μ_ij = h (u_ij·r_ij) / (r_ij² + 0.01 h²),
 //! du_i/dt += -Σ_j m Π_ij ∇W_ij.
 
+use super::lanes::Lanes;
 use crate::neighbors::Vect;
 
-/// μ_ij / (ρ_i + ρ_j) (zero for receding pairs); the pair loop sums this times ∇W and
-/// multiplies the sum by `scale`.
+/// The term's constants, in lane form.
+#[derive(Clone, Copy)]
+pub struct Consts<L> {
+    pub h: L,
+    /// 0.01 h²
+    pub eta2: L,
+    /// m · `scale`
+    pub mass_scale: L,
+}
+
+impl<L: Lanes> Consts<L> {
+    pub fn new(h: f64, mass: f64, alpha: f64, c0: f64) -> Self {
+        Consts {
+            h: L::splat(h),
+            eta2: L::splat(0.01 * h * h),
+            mass_scale: L::splat(mass * scale(mass, alpha, c0)),
+        }
+    }
+}
+
+/// Adds the term to q, the pair's coefficient of r_ij in the momentum sum (the pair loop's
+/// form: w (p_i + p_j) - F μ_ij/(ρ_i + ρ_j) m `scale`), from the kernel factor f
+/// (∇W = f r_ij), r², u_ij·r_ij and the two densities.
+#[inline(always)]
+pub fn radial<L: Lanes>(k: &Consts<L>, f: L, r2: L, dvdx: L, rho_i: L, rho_j: L, q: L) -> L {
+    let mu =
+        k.h.mul(dvdx.min_zero())
+            .div(r2.add(k.eta2).mul(rho_i.add(rho_j)));
+    f.mul(mu).neg_mul_add(k.mass_scale, q)
+}
+
+/// μ_ij / (ρ_i + ρ_j) (zero for receding pairs), plainly (the tests' reference).
 #[inline(always)]
 pub fn pair<const D: usize>(
     h: f64,
