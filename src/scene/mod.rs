@@ -8,8 +8,10 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 mod probes;
+mod tank;
 mod wave_channel;
 pub use probes::{GaugeX, MAX_GAUGES, ProbeColumn, ProbeKind, ProbeSpec};
+pub use tank::{Tank, WallName};
 pub use wave_channel::{
     AnalysisKind, AnalysisSpec, DampingSpec, MAX_ANALYSIS_SAMPLES, MotionKind, Spectrum,
     WavemakerSpec,
@@ -151,56 +153,6 @@ pub struct Numerics {
     /// The step fails when some particle has |rho/rho0 - 1| above this.
     #[serde(default = "default_density_limit")]
     pub density_drift_limit: f64,
-}
-
-/// Names of the tank's faces. 2D: left/right (x), bottom/top (y). 3D: left/right (x),
-/// front/back (y), bottom/top (z).
-#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq, Hash)]
-#[serde(rename_all = "lowercase")]
-pub enum WallName {
-    Left,
-    Right,
-    Bottom,
-    Top,
-    Front,
-    Back,
-}
-
-impl WallName {
-    /// (axis, is_max_side) of this face in `dim` dimensions, or None when the face does not exist.
-    pub fn axis_side(self, dim: usize) -> Option<(usize, bool)> {
-        match (self, dim) {
-            (WallName::Left, _) => Some((0, false)),
-            (WallName::Right, _) => Some((0, true)),
-            (WallName::Bottom, 2) => Some((1, false)),
-            (WallName::Top, 2) => Some((1, true)),
-            (WallName::Front, 3) => Some((1, false)),
-            (WallName::Back, 3) => Some((1, true)),
-            (WallName::Bottom, 3) => Some((2, false)),
-            (WallName::Top, 3) => Some((2, true)),
-            _ => None,
-        }
-    }
-    pub fn as_str(self) -> &'static str {
-        match self {
-            WallName::Left => "left",
-            WallName::Right => "right",
-            WallName::Bottom => "bottom",
-            WallName::Top => "top",
-            WallName::Front => "front",
-            WallName::Back => "back",
-        }
-    }
-}
-
-/// The rectangular tank. Listed walls are slip walls (mirror ghosts); missing walls are open.
-#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
-#[serde(deny_unknown_fields)]
-pub struct Tank {
-    pub min: Vec<f64>,
-    pub max: Vec<f64>,
-    #[serde(default)]
-    pub walls: Vec<WallName>,
 }
 
 /// A block of fluid filled with particles on a Cartesian lattice of spacing dx.
@@ -429,36 +381,12 @@ impl Scene {
             return err("numerics.verlet_correction_interval = 0: must be >= 1".into());
         }
         check_positive("numerics.density_drift_limit", n.density_drift_limit)?;
-        let t = &self.tank;
-        check_vec("tank.min", &t.min, d)?;
-        check_vec("tank.max", &t.max, d)?;
-        for k in 0..d {
-            if t.max[k] <= t.min[k] {
-                return err(format!(
-                    "tank.max[{k}] = {} must exceed tank.min[{k}] = {}",
-                    t.max[k], t.min[k]
-                ));
-            }
-        }
-        for (k, w) in t.walls.iter().enumerate() {
-            if w.axis_side(d).is_none() {
-                return err(format!(
-                    "tank.walls[{k}] = \"{}\": no such face in {d}D",
-                    w.as_str()
-                ));
-            }
-            if t.walls[..k].contains(w) {
-                return err(format!(
-                    "tank.walls[{k}] = \"{}\": listed twice",
-                    w.as_str()
-                ));
-            }
-        }
+        self.validate_tank()?;
         self.validate_boxes()?;
         self.validate_probes()?;
         if let Some(w) = &self.wavemaker {
             w.validate()?;
-            if !t.walls.contains(&WallName::Left) {
+            if !self.tank.walls.contains(&WallName::Left) {
                 return err(
                     "wavemaker: the piston replaces the left wall; list \"left\" in \
                             tank.walls"
