@@ -239,7 +239,14 @@ pub fn try_vec<T>(n: usize, what: &str) -> Result<Vec<T>> {
 pub fn warnings(scene: &Scene, end: f64) -> Vec<String> {
     let mut w = Vec::new();
     let g = scene.gravity_norm();
-    if g < WARN_GRAVITY.0 || g > WARN_GRAVITY.1 {
+    if scene.fluid.sound_speed.is_some() {
+        if g != 0.0 && (g < WARN_GRAVITY.0 || g > WARN_GRAVITY.1) {
+            w.push(format!(
+                "fluid.gravity = {:?}: |g| = {g:.4e} m/s² is outside [{}, {}] (Earth: 9.81)",
+                scene.fluid.gravity, WARN_GRAVITY.0, WARN_GRAVITY.1,
+            ));
+        }
+    } else if g < WARN_GRAVITY.0 || g > WARN_GRAVITY.1 {
         w.push(format!(
             "fluid.gravity = {:?}: |g| = {g:.4e} m/s² is outside [{}, {}] (Earth: 9.81); it sets \
              c0 = {:.4e} m/s and the time step with it",
@@ -286,13 +293,10 @@ pub fn check_output(scene: &Scene, end: f64) -> Result<()> {
     if steps > MAX_STEPS {
         return Err(HouleError::Scene(format!(
             "a run to t = {} s needs at least {steps:.3e} steps (at most {MAX_STEPS:.0e}): \
-             c0 = {:.4e} m/s from fluid.gravity = {:?}, fluid.sound_speed_factor = {} and \
-             fluid.reference_depth = {}, with numerics.cfl = {} and numerics.dx = {}",
+             c0 = {:.4e} m/s from {}, with numerics.cfl = {} and numerics.dx = {}",
             num(end),
             scene.sound_speed(),
-            scene.fluid.gravity,
-            num(scene.fluid.sound_speed_factor),
-            num(scene.fluid.reference_depth),
+            scene.sound_speed_keys(),
             num(scene.numerics.cfl),
             num(scene.numerics.dx)
         )));

@@ -9,9 +9,11 @@ use std::path::Path;
 
 mod probes;
 mod tank;
+mod viscosity;
 mod wave_channel;
 pub use probes::{GaugeX, MAX_GAUGES, ProbeColumn, ProbeKind, ProbeSpec};
-pub use tank::{Tank, WallName};
+pub use tank::{Axis, Tank, WallCondition, WallConditions, WallName};
+pub use viscosity::Viscosity;
 pub use wave_channel::{
     AnalysisKind, AnalysisSpec, DampingSpec, MAX_ANALYSIS_SAMPLES, MotionKind, Spectrum,
     WavemakerSpec,
@@ -55,11 +57,19 @@ pub struct Fluid {
     pub rest_density: f64,
     /// Gravity vector (m/s²), `dim` components.
     pub gravity: Vec<f64>,
+    /// Added to gravity in the momentum equation (m/s², `dim` components), e.g. the
+    /// pressure gradient that drives a periodic channel flow.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub body_force: Option<Vec<f64>>,
+    /// c0 (m/s) given directly (flows without gravity or depth); otherwise
     /// c0 = sound_speed_factor * sqrt(2 |g| reference_depth).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sound_speed: Option<f64>,
     #[serde(default = "default_sound_speed_factor")]
     pub sound_speed_factor: f64,
-    /// Depth (m) that sets the speed of sound.
-    pub reference_depth: f64,
+    /// Depth (m) that sets the speed of sound (required without `sound_speed`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference_depth: Option<f64>,
     /// Tait exponent gamma.
     #[serde(default = "default_gamma")]
     pub eos_exponent: f64,
@@ -92,16 +102,6 @@ pub enum IntegratorKind {
     Symplectic,
     /// Verlet with a corrective Euler step every `verlet_correction_interval` steps, 1 evaluation per step.
     Verlet,
-}
-
-/// Viscous term.
-#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
-#[serde(rename_all = "lowercase")]
-pub enum Viscosity {
-    /// Inviscid (Euler).
-    None,
-    /// Monaghan (1992) artificial viscosity with coefficient alpha.
-    Artificial(f64),
 }
 
 /// Density diffusion term.
@@ -237,7 +237,7 @@ fn default_cfl() -> f64 {
     0.2
 }
 fn default_viscosity() -> Viscosity {
-    Viscosity::None
+    Viscosity::NONE
 }
 fn default_diffusion() -> DensityDiffusion {
     DensityDiffusion::None
@@ -337,13 +337,31 @@ impl Scene {
         let f = &self.fluid;
         check_positive("fluid.rest_density", f.rest_density)?;
         check_vec("fluid.gravity", &f.gravity, d)?;
+        if let Some(b) = &f.body_force {
+            check_vec("fluid.body_force", b, d)?;
+        }
         check_positive("fluid.sound_speed_factor", f.sound_speed_factor)?;
-        check_positive("fluid.reference_depth", f.reference_depth)?;
         check_positive("fluid.eos_exponent", f.eos_exponent)?;
-        if f.gravity.iter().all(|g| *g == 0.0) {
-            return err(
-                "fluid.gravity = [0, ...]: must be non-zero (it sets the speed of sound)".into(),
-            );
+        match (f.sound_speed, f.reference_depth) {
+            (Some(c), _) => check_positive("fluid.sound_speed", c)?,
+            (None, Some(h)) => {
+                check_positive("fluid.reference_depth", h)?;
+                if f.gravity.iter().all(|g| *g == 0.0) {
+                    return err(format!(
+                        "fluid.gravity = {:?}: zero gravity cannot set the speed of sound \
+                         (sound_speed_factor · sqrt(2 |g| reference_depth)); give \
+                         fluid.sound_speed",
+                        f.gravity
+                    ));
+                }
+            }
+            (None, None) => {
+                return err(
+                    "fluid: the speed of sound needs fluid.reference_depth (c0 = \
+                     sound_speed_factor · sqrt(2 |g| reference_depth)) or fluid.sound_speed"
+                        .into(),
+                );
+            }
         }
         let n = &self.numerics;
         check_positive("numerics.dx", n.dx)?;
@@ -363,12 +381,7 @@ impl Scene {
                 crate::limits::MIN_CFL
             ));
         }
-        if let Viscosity::Artificial(a) = n.viscosity {
-            check_finite("numerics.viscosity.artificial", a)?;
-            if a < 0.0 {
-                return err(format!("numerics.viscosity.artificial = {a}: must be >= 0"));
-            }
-        }
+        n.viscosity.validate()?;
         if let DensityDiffusion::Delta(a) = n.density_diffusion {
             check_finite("numerics.density_diffusion.delta", a)?;
             if a < 0.0 {
@@ -461,11 +474,8 @@ impl Scene {
         let c0 = self.sound_speed();
         if !(c0.is_finite() && c0 > 0.0) {
             return err(format!(
-                "fluid.gravity = {:?}, fluid.sound_speed_factor = {}, fluid.reference_depth = {} \
-                 give c0 = {c0} m/s: must be a finite number > 0",
-                f.gravity,
-                num(f.sound_speed_factor),
-                num(f.reference_depth)
+                "{} give c0 = {c0} m/s: must be a finite number > 0",
+                self.sound_speed_keys()
             ));
         }
         let lim = self.numerics.density_drift_limit;
@@ -501,8 +511,51 @@ impl Scene {
 
     /// Speed of sound c0 (m/s).
     pub fn sound_speed(&self) -> f64 {
-        let g = self.gravity_norm();
-        self.fluid.sound_speed_factor * (2.0 * g * self.fluid.reference_depth).sqrt()
+        match self.fluid.sound_speed {
+            Some(c) => c,
+            None => {
+                let g = self.gravity_norm();
+                let depth = self.fluid.reference_depth.unwrap_or(f64::NAN);
+                self.fluid.sound_speed_factor * (2.0 * g * depth).sqrt()
+            }
+        }
+    }
+
+    /// The kernel's support radius (m).
+    pub fn support(&self) -> f64 {
+        let n = &self.numerics;
+        crate::kernel::Kernel::support_factor(n.kernel) * (n.h_over_dx * n.dx)
+    }
+
+    /// The keys that set c0, with their values (for messages).
+    pub fn sound_speed_keys(&self) -> String {
+        let num = crate::limits::num;
+        let f = &self.fluid;
+        match (f.sound_speed, f.reference_depth) {
+            (Some(c), _) => format!("fluid.sound_speed = {}", num(c)),
+            (None, h) => format!(
+                "fluid.gravity = {:?}, fluid.sound_speed_factor = {} and fluid.reference_depth \
+                 = {}",
+                f.gravity,
+                num(f.sound_speed_factor),
+                h.map_or("(absent)".to_string(), num)
+            ),
+        }
+    }
+
+    /// The acceleration of the momentum equation's body force: gravity plus
+    /// `fluid.body_force` (m/s²).
+    pub fn body_acceleration(&self) -> Vec<f64> {
+        match &self.fluid.body_force {
+            Some(b) => self
+                .fluid
+                .gravity
+                .iter()
+                .zip(b)
+                .map(|(g, b)| g + b)
+                .collect(),
+            None => self.fluid.gravity.clone(),
+        }
     }
 
     /// |g| (m/s²).

@@ -10,8 +10,10 @@ use crate::error::{HouleError, Result};
 use crate::kernel::{GradTable, Kernel};
 use crate::neighbors::{Grid, Vect};
 use crate::parallel::{Comm, Halo, Serial, Slabs, balanced_bounds};
-use crate::scene::{DensityDiffusion, IntegratorKind, Scene, Viscosity};
-use crate::terms::{self, ForceFn, Neighborhood, PairParams, monaghan1992_viscosity};
+use crate::scene::{DensityDiffusion, IntegratorKind, Scene};
+use crate::terms::{
+    self, ForceFn, Neighborhood, PairParams, monaghan1992_viscosity, morris1997_laminar,
+};
 use std::cell::{Cell, RefCell};
 
 fn lattice_counts(extent: f64, dx: f64) -> usize {
@@ -102,7 +104,7 @@ impl<const D: usize> Solver<D> {
                     rem /= counts[k];
                     p[k] = fb.min[k] + (ik as f64 + 0.5) * dx;
                 }
-                let rho = if scene.fluid.hydrostatic_init {
+                let rho = if scene.fluid.hydrostatic_init && gnorm > 0.0 {
                     eos.density(rho0 * gnorm * (top - up.dot(&p)))
                 } else {
                     rho0
@@ -127,21 +129,24 @@ impl<const D: usize> Solver<D> {
         let c0 = scene.sound_speed();
         let rho0 = scene.fluid.rest_density;
         let eos = Tait::new(rho0, c0, scene.fluid.eos_exponent);
-        let gravity = Vect::<D>::from_fn(|k, _| scene.fluid.gravity[k]);
+        let body = scene.body_acceleration();
+        let gravity = Vect::<D>::from_fn(|k, _| body[k]);
         let mass = rho0 * dx.powi(D as i32);
-        let alpha = match num.viscosity {
-            Viscosity::None => 0.0,
-            Viscosity::Artificial(a) => a,
-        };
+        let alpha = num.viscosity.alpha();
+        let nu = num.viscosity.nu();
         let delta = match num.density_diffusion {
             DensityDiffusion::None => 0.0,
             DensityDiffusion::Delta(d) => d,
         };
-        let viscous = alpha > 0.0;
-        let dt_visc = if viscous {
+        let dt_visc = if alpha > 0.0 {
             0.125 * h * h / monaghan1992_viscosity::effective_nu(alpha, h, c0, D)
         } else {
             f64::INFINITY
+        };
+        let dt_visc = if nu > 0.0 {
+            dt_visc.min(morris1997_laminar::dt_limit(nu, h))
+        } else {
+            dt_visc
         };
         let pp = PairParams {
             table: GradTable::new(&kernel),
@@ -150,7 +155,7 @@ impl<const D: usize> Solver<D> {
             c0,
             mass,
             alpha,
-            nu: 0.0,
+            nu,
             delta,
             eos,
             gravity,

@@ -128,11 +128,13 @@ impl<const D: usize> Solver<D> {
             k_hi = k_hi.max(c);
             e_lo = e_lo.min(c);
             e_hi = e_hi.max(c);
-            walls.mirrored_x(x, |g| {
+            let mut extend = |g: f64| {
                 let c = col(g);
                 e_lo = e_lo.min(c);
                 e_hi = e_hi.max(c);
-            });
+            };
+            walls.mirrored_x(x, &mut extend);
+            walls.periodic.images_x(x, &mut extend);
         }
         let ext = self
             .comm
@@ -152,18 +154,21 @@ impl<const D: usize> Solver<D> {
             .map(|q| (q, Vec::new()))
             .collect();
         if !sends.is_empty() {
-            // one pass: each particle's column and its mirror ghosts' columns (at most one
-            // per wall normal to x), tested against every receiver
+            // one pass: each particle's column and its mirror ghosts' and periodic images'
+            // columns (at most one per wall normal to x, or two images across a periodic x),
+            // tested against every receiver
             for i in 0..st.x.len() {
                 let x = &st.x[i];
                 let mut cols = [col(x[0]); 3];
                 let mut nc = 1;
-                walls.mirrored_x(x, |g| {
+                let mut add = |g: f64| {
                     if nc < cols.len() {
                         cols[nc] = col(g);
                         nc += 1;
                     }
-                });
+                };
+                walls.mirrored_x(x, &mut add);
+                walls.periodic.images_x(x, &mut add);
                 for (q, buf) in sends.iter_mut() {
                     let (a, b) = need(*q);
                     if cols[..nc].iter().any(|&c| c >= a && c <= b) {

@@ -547,6 +547,12 @@ impl<const D: usize> Solver<D> {
                 .sum::<u64>();
             self.stats.wall_reflections += n;
         }
+        if !self.walls.periodic.is_empty() {
+            let periodic = &self.walls.periodic;
+            self.w.x.par_iter_mut().for_each(|x| {
+                periodic.wrap(x);
+            });
+        }
         if let Err(e) = self.check(t_new) {
             self.place_piston(self.time);
             self.failed = Some(e.clone());

@@ -264,6 +264,14 @@ impl<const D: usize> Neighborhood<D> {
                 },
             );
         }
+        if !walls.periodic.is_empty() {
+            walls.periodic.add_images(
+                &[(x, v, rho, id), (&halo.x, &halo.v, &halo.rho, &halo.id)],
+                |r| (mass / r, eos.pressure(r)),
+                &mut self.ghosts,
+                &mut self.ghost_id,
+            );
+        }
         let nf = x.len();
         let nh = halo.len();
         let ng = self.ghosts.len();
@@ -632,7 +640,8 @@ mod tests {
     /// The symmetric loop (portable and, where the CPU has it, AVX2) against a brute-force
     /// gather of the seed's forms over every slot, on a perturbed cloud filling a tank with
     /// walls on every side (ghosts along walls and in corners), random velocities and
-    /// densities, with and without the viscous and diffusive terms.
+    /// densities, with every combination of the artificial viscosity, the laminar viscosity and
+    /// the density diffusion.
     fn check<const D: usize>(seed0: u64) {
         let walls = if D == 2 {
             r#"["left", "right", "bottom", "top"]"#
@@ -691,7 +700,9 @@ mod tests {
             lo[k] = -support;
             hi[k] = 0.3 + support;
         }
-        for (visc, diff) in [(false, false), (true, false), (false, true), (true, true)] {
+        const NU: f64 = 0.05;
+        for combo in 0..8u32 {
+            let (visc, lam, diff) = (combo & 1 != 0, combo & 2 != 0, combo & 4 != 0);
             let pp = PairParams::<D> {
                 table: GradTable::new(&kernel),
                 s2: support * support,
@@ -699,7 +710,7 @@ mod tests {
                 c0,
                 mass,
                 alpha: if visc { 0.05 } else { 0.0 },
-                nu: 0.0,
+                nu: if lam { NU } else { 0.0 },
                 delta: if diff { 0.1 } else { 0.0 },
                 eos,
                 gravity: Vect::<D>::from_fn(|k, _| if k == D - 1 { -9.81 } else { 0.0 }),
@@ -746,6 +757,13 @@ mod tests {
                         );
                         ta += vs * f * mu * r;
                     }
+                    if lam {
+                        // Morris et al. (1997): m_j (μ_i + μ_j) F r² u_ij / (ρ_i ρ_j (r² + η²))
+                        // with m_j = ρ_j V_j and μ = ρ0 ν
+                        let two_mu = 2.0 * 1000.0 * NU;
+                        let eta2 = 0.01 * h * h;
+                        ta += (src.vol * two_mu * f * r2 / (rho[i] * (r2 + eta2))) * dv;
+                    }
                     let mut td = rho[i] * src.vol * f * dv.dot(&r);
                     if diff {
                         td += ds * molteni2009_diffusion::pair(rho[i], src.rho, f, src.vol);
@@ -758,11 +776,15 @@ mod tests {
                 want.push((a + pp.gravity, d));
                 scale.push((a_abs + 9.81, d_abs + 1e-300));
             }
-            let mut variants: Vec<ForceFn<D>> = vec![match (visc, diff) {
-                (false, false) => forces::<D, pair::With<false, false, false>, false>,
-                (true, false) => forces::<D, pair::With<true, false, false>, false>,
-                (false, true) => forces::<D, pair::With<false, false, true>, false>,
-                (true, true) => forces::<D, pair::With<true, false, true>, false>,
+            let mut variants: Vec<ForceFn<D>> = vec![match (visc, lam, diff) {
+                (false, false, false) => forces::<D, pair::With<false, false, false>, false>,
+                (true, false, false) => forces::<D, pair::With<true, false, false>, false>,
+                (false, true, false) => forces::<D, pair::With<false, true, false>, false>,
+                (true, true, false) => forces::<D, pair::With<true, true, false>, false>,
+                (false, false, true) => forces::<D, pair::With<false, false, true>, false>,
+                (true, false, true) => forces::<D, pair::With<true, false, true>, false>,
+                (false, true, true) => forces::<D, pair::With<false, true, true>, false>,
+                (true, true, true) => forces::<D, pair::With<true, true, true>, false>,
             }];
             if simd_available() {
                 variants.push(select::<D>(&pp));
@@ -776,7 +798,7 @@ mod tests {
                     let got_pairs = pool.install(|| force(&pp, &mut nb, &rho));
                     assert_eq!(
                         got_pairs, pairs,
-                        "D = {D} visc {visc} diff {diff} variant {vi}"
+                        "D = {D} visc {visc} lam {lam} diff {diff} variant {vi}"
                     );
                     let dr = nb.derivs();
                     for i in 0..x.len() {
@@ -786,7 +808,7 @@ mod tests {
                         let ed = (dr.drho(i) - d).abs() / sd;
                         assert!(
                             ea < 1e-12 && ed < 1e-12,
-                            "D = {D} visc {visc} diff {diff} variant {vi} threads {threads} \
+                            "D = {D} visc {visc} lam {lam} diff {diff} variant {vi} threads {threads} \
                              particle {i}: acc {:?} vs {:?}, drho {} vs {d}",
                             dr.acc(i),
                             a,

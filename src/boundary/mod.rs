@@ -1,7 +1,10 @@
-//! Slip walls by mirror ghost particles (the seed's method).
+//! Walls by mirror ghost particles (the seed's method), and periodic faces (`periodic`).
 //!
 //! Every fluid (or halo) particle closer than one kernel support to a wall is mirrored
-//! across it, with its normal velocity reversed; a particle near two (three) walls is also
+//! across it, with its normal velocity reversed (a slip wall) or its whole velocity
+//! reflected about the wall's (a no-slip wall, u_ghost = 2 U_wall − u: the velocity
+//! interpolated linearly between a particle and its ghost is the wall's at the wall, as in
+//! Takeda, Miyama & Sekiya 1994 and the mirror walls of Libersky et al. 1993); a particle near two (three) walls is also
 //! mirrored across both (all three) — the corner ghosts. Ghosts are rebuilt from the current
 //! positions at every force evaluation.
 //!
@@ -11,7 +14,10 @@
 
 use crate::eos::Tait;
 use crate::neighbors::Vect;
-use crate::scene::{GhostPressure, Scene};
+use crate::scene::{GhostPressure, Scene, WallCondition};
+
+mod periodic;
+pub use periodic::{Particles, Periodic};
 
 /// One plane wall of the tank.
 #[derive(Debug, Clone, Copy)]
@@ -19,6 +25,11 @@ pub struct Wall {
     pub axis: usize,
     pub max_side: bool,
     pub pos: f64,
+    /// no-slip (else slip)
+    pub no_slip: bool,
+    /// the tangential velocity of a no-slip wall (m/s; zero along `axis`), as `dim`
+    /// components padded with zeros
+    pub velocity: [f64; 3],
 }
 
 /// What the pair loop needs of a neighbour: position, velocity, volume m/rho, pressure, rho.
@@ -45,6 +56,8 @@ pub struct Walls<const D: usize> {
     /// wavemaker), and its velocity (m/s).
     pub piston: Option<usize>,
     pub piston_u: f64,
+    /// The periodic axes.
+    pub periodic: Periodic<D>,
 }
 
 impl<const D: usize> Walls<D> {
@@ -60,10 +73,16 @@ impl<const D: usize> Walls<D> {
                 } else {
                     scene.tank.min[axis]
                 };
+                let mut velocity = [0.0; 3];
+                if let Some(u) = scene.tank.wall_velocity.get(w) {
+                    velocity[..u.len()].copy_from_slice(u);
+                }
                 Wall {
                     axis,
                     max_side,
                     pos,
+                    no_slip: scene.tank.wall_condition.of(*w) == WallCondition::NoSlip,
+                    velocity,
                 }
             })
             .collect();
@@ -75,9 +94,10 @@ impl<const D: usize> Walls<D> {
             walls,
             support,
             ghost_pressure: scene.numerics.ghost_pressure,
-            gravity: Vect::<D>::from_fn(|k, _| scene.fluid.gravity[k]),
+            gravity: Vect::<D>::from_column_slice(&scene.body_acceleration()),
             piston,
             piston_u: 0.0,
+            periodic: Periodic::from_scene(scene, support),
         }
     }
 
@@ -97,6 +117,23 @@ impl<const D: usize> Walls<D> {
             2.0 * self.piston_u - un
         } else {
             -un
+        }
+    }
+
+    /// The velocity of a ghost of velocity v mirrored across wall `w`: the normal component
+    /// as `mirrored_velocity`; on a no-slip wall the tangential ones reflected about the
+    /// wall's, 2 U_t − u_t.
+    #[inline(always)]
+    fn mirror_velocity(&self, w: usize, v: &mut Vect<D>) {
+        let wall = &self.walls[w];
+        let a = wall.axis;
+        v[a] = self.mirrored_velocity(w, v[a]);
+        if wall.no_slip {
+            for k in 0..D {
+                if k != a {
+                    v[k] = 2.0 * wall.velocity[k] - v[k];
+                }
+            }
         }
     }
 
@@ -195,7 +232,7 @@ impl<const D: usize> Walls<D> {
                 if subset & (1 << b) != 0 {
                     let wall = self.walls[w];
                     gx[wall.axis] = 2.0 * wall.pos - gx[wall.axis];
-                    gv[wall.axis] = self.mirrored_velocity(w, gv[wall.axis]);
+                    self.mirror_velocity(w, &mut gv);
                     mask |= 1 << w;
                 }
             }
