@@ -3,4 +3,5 @@
 //! (`reflection`). Everything here is a plain function of numbers, unit-tested alone.
 
 pub mod reflection;
+pub mod viscous_flows;
 pub mod waves;

@@ -97,7 +97,7 @@ impl<const D: usize> Walls<D> {
             gravity: Vect::<D>::from_column_slice(&scene.body_acceleration()),
             piston,
             piston_u: 0.0,
-            periodic: Periodic::from_scene(scene, support),
+            periodic: Periodic::from_scene(scene),
         }
     }
 

@@ -1,9 +1,13 @@
 //! Periodic faces: an axis whose two faces are joined (`tank.periodic`).
 //!
 //! A particle that leaves through one face comes back through the other (`wrap`, at the
-//! end of each step), and every source (fluid, halo, ghost) closer than one kernel support
-//! to a periodic face has an image shifted by the period across the other face, so that
-//! the particles near one face see those near the other. The images of the first axis are
+//! end of each step), and every source (fluid, halo, ghost) closer than `reach` to a
+//! periodic face has an image shifted by the period across the other face, so that the
+//! particles near one face see those near the other. The reach is one kernel support plus
+//! h: within a step (the integrator's stages) a particle moves less than cfl · h ≤ h, so a
+//! particle may stand up to h beyond a face before it is wrapped, and the image of each
+//! particle it can see must exist — and the image of a pair's one particle exists exactly
+//! when the other's does, so every pair across the seam is counted on both sides. The images of the first axis are
 //! imaged again across the second (the corners of a doubly periodic box). An image's id is
 //! its source's id with a bit of its own (the top ones of the ghost bits, which the walls
 //! of a periodic axis leave free), so images are ordered like any other source and the
@@ -27,11 +31,17 @@ struct Axis {
 #[derive(Debug, Clone, Default)]
 pub struct Periodic<const D: usize> {
     axes: Vec<Axis>,
-    support: f64,
+    /// kernel support + h
+    reach: f64,
 }
 
 impl<const D: usize> Periodic<D> {
-    pub fn from_scene(scene: &Scene, support: f64) -> Self {
+    /// How far beyond a periodic face images reach (m): the neighbour grid must cover it.
+    pub fn reach(scene: &Scene) -> f64 {
+        scene.support() + scene.numerics.h_over_dx * scene.numerics.dx
+    }
+
+    pub fn from_scene(scene: &Scene) -> Self {
         Periodic {
             axes: scene
                 .tank
@@ -43,7 +53,7 @@ impl<const D: usize> Periodic<D> {
                     max: scene.tank.max[a.index()],
                 })
                 .collect(),
-            support,
+            reach: Self::reach(scene),
         }
     }
 
@@ -74,15 +84,15 @@ impl<const D: usize> Periodic<D> {
     }
 
     /// The shifts of a point at coordinate c of axis a: (+period, bit) when it is within
-    /// one support of the min face, (−period, bit) within one support of the max face.
+    /// `reach` of the min face, (−period, bit) within `reach` of the max face.
     #[inline]
     fn shifts(&self, p: usize, c: f64) -> [Option<(f64, u64)>; 2] {
         let a = &self.axes[p];
         let len = a.max - a.min;
         let bit = |dir: usize| 1u64 << (GHOST_BITS as usize - 1 - (2 * p + dir));
         [
-            (c < a.min + self.support).then(|| (len, bit(0))),
-            (c > a.max - self.support).then(|| (-len, bit(1))),
+            (c < a.min + self.reach).then(|| (len, bit(0))),
+            (c > a.max - self.reach).then(|| (-len, bit(1))),
         ]
     }
 

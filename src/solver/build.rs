@@ -231,6 +231,12 @@ impl<const D: usize> Solver<D> {
             lo[k] = scene.tank.min[k] - support;
             hi[k] = scene.tank.max[k] + support;
         }
+        // a periodic axis's images reach further (boundary::Periodic)
+        for a in &scene.tank.periodic {
+            let reach = crate::boundary::Periodic::<D>::reach(&scene);
+            lo[a.index()] = scene.tank.min[a.index()] - reach;
+            hi[a.index()] = scene.tank.max[a.index()] + reach;
+        }
         let grid = Grid::<D>::try_new(lo, hi, support).map_err(HouleError::Scene)?;
         let walls = Walls::from_scene(&scene, support);
         let mut solver = Solver {
