@@ -504,3 +504,55 @@ fn wave_channel_checkpoint_on_3_ranks_restarts_on_1_and_2() {
         }
     }
 }
+
+/// Viscous flow (issue 13): a layer of water on a no-slip bed, periodic along x, its upper
+/// half started at 1 m/s (laminar and artificial viscosity): the particles cross the seam
+/// and the slabs' boundaries, the halo wraps around the periodic x (the last slab's
+/// particles are the first slab's neighbours). Bitwise serial on 2 and 3 ranks with
+/// rebalancing every 17 steps.
+#[test]
+fn periodic_no_slip_flow_is_bitwise_serial_on_2_and_3_ranks() {
+    let sc = tmp("periodic_shear.toml");
+    std::fs::write(
+        &sc,
+        r#"dim = 2
+end_time = 0.4
+[fluid]
+gravity = [0.0, -9.81]
+reference_depth = 0.1
+[numerics]
+dx = 0.01
+viscosity = { laminar = 1.0e-4, artificial = 0.01 }
+density_diffusion = { delta = 0.1 }
+ghost_pressure = "hydrostatic"
+[tank]
+min = [0.0, 0.0]
+max = [0.6, 0.3]
+walls = ["bottom"]
+wall_condition = "no_slip"
+periodic = ["x"]
+[[fluid_box]]
+min = [0.0, 0.0]
+max = [0.6, 0.05]
+[[fluid_box]]
+min = [0.0, 0.05]
+max = [0.6, 0.1]
+velocity = [1.0, 0.0]
+[[probe]]
+name = "u"
+kind = "velocity"
+position = [0.3, 0.07]
+"#,
+    )
+    .unwrap();
+    let args = ["--probe-every", "10", "--rebalance", "17"];
+    let serial = run(0, 1, &sc, "periodic_serial.txt", &args);
+    for ranks in [2, 3] {
+        let m = run(ranks, 1, &sc, &format!("periodic_{ranks}.txt"), &args);
+        assert_same(
+            &serial,
+            &m,
+            &format!("periodic no-slip flow, {ranks} ranks"),
+        );
+    }
+}
