@@ -1,4 +1,5 @@
-//! Tait's equation of state: p = B ((rho/rho0)^gamma - 1), B = rho0 c0² / gamma.
+//! Tait's equation of state: p = B ((rho/rho0)^gamma - 1) + p_b, B = rho0 c0² / gamma, with
+//! an optional background pressure p_b (`fluid.background_pressure`; 0 by default).
 
 #[derive(Debug, Clone, Copy)]
 pub struct Tait {
@@ -7,6 +8,8 @@ pub struct Tait {
     pub gamma: f64,
     /// B = rho0 c0² / gamma
     pub b: f64,
+    /// background pressure p_b (Pa)
+    pub p_b: f64,
     /// gamma == 7 exactly (the usual case): use powi
     seven: bool,
 }
@@ -18,8 +21,15 @@ impl Tait {
             c0,
             gamma,
             b: rho0 * c0 * c0 / gamma,
+            p_b: 0.0,
             seven: gamma == 7.0,
         }
+    }
+
+    /// The same law with a background pressure p_b (Pa).
+    pub fn with_background(mut self, p_b: f64) -> Tait {
+        self.p_b = p_b;
+        self
     }
 
     /// Pressure (Pa) from density (kg/m³).
@@ -33,12 +43,12 @@ impl Tait {
         } else {
             r.powf(self.gamma)
         };
-        self.b * (rg - 1.0)
+        self.b * (rg - 1.0) + self.p_b
     }
 
     /// Density from pressure (the inverse law).
     pub fn density(&self, p: f64) -> f64 {
-        self.rho0 * (1.0 + p / self.b).powf(1.0 / self.gamma)
+        self.rho0 * (1.0 + (p - self.p_b) / self.b).powf(1.0 / self.gamma)
     }
 }
 
@@ -60,5 +70,8 @@ mod tests {
         assert_eq!(t.pressure(1000.0), 0.0);
         let g = Tait::new(1000.0, 20.0, 3.0);
         assert!((g.density(g.pressure(1010.0)) - 1010.0).abs() < 1e-9);
+        let b = Tait::new(1000.0, 20.0, 7.0).with_background(1.0e4);
+        assert_eq!(b.pressure(1000.0), 1.0e4);
+        assert!((b.density(b.pressure(1010.0)) - 1010.0).abs() < 1e-9);
     }
 }

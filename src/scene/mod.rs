@@ -70,6 +70,11 @@ pub struct Fluid {
     /// Depth (m) that sets the speed of sound (required without `sound_speed`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reference_depth: Option<f64>,
+    /// Added to the equation of state's pressure (Pa): a positive background pressure keeps
+    /// the pressure positive in confined flows (no tensile instability); not for free
+    /// surfaces.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub background_pressure: Option<f64>,
     /// Tait exponent gamma.
     #[serde(default = "default_gamma")]
     pub eos_exponent: f64,
@@ -340,6 +345,12 @@ impl Scene {
         if let Some(b) = &f.body_force {
             check_vec("fluid.body_force", b, d)?;
         }
+        if let Some(p) = f.background_pressure {
+            check_finite("fluid.background_pressure", p)?;
+            if p < 0.0 {
+                return err(format!("fluid.background_pressure = {p}: must be >= 0"));
+            }
+        }
         check_positive("fluid.sound_speed_factor", f.sound_speed_factor)?;
         check_positive("fluid.eos_exponent", f.eos_exponent)?;
         match (f.sound_speed, f.reference_depth) {
@@ -519,6 +530,13 @@ impl Scene {
                 self.fluid.sound_speed_factor * (2.0 * g * depth).sqrt()
             }
         }
+    }
+
+    /// The equation of state.
+    pub fn eos(&self) -> crate::eos::Tait {
+        let f = &self.fluid;
+        crate::eos::Tait::new(f.rest_density, self.sound_speed(), f.eos_exponent)
+            .with_background(f.background_pressure.unwrap_or(0.0))
     }
 
     /// The kernel's support radius (m).

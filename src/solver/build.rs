@@ -5,7 +5,6 @@
 use super::decomposition::{imbalance, retain_by};
 use super::{ParallelStats, Solver, State, Stats};
 use crate::boundary::{GHOST_BITS, Walls};
-use crate::eos::Tait;
 use crate::error::{HouleError, Result};
 use crate::kernel::{GradTable, Kernel};
 use crate::neighbors::{Grid, Vect};
@@ -58,7 +57,7 @@ impl<const D: usize> Solver<D> {
     pub(super) fn lattice(scene: &Scene) -> Result<(State<D>, Vec<u64>)> {
         let dx = scene.numerics.dx;
         let rho0 = scene.fluid.rest_density;
-        let eos = Tait::new(rho0, scene.sound_speed(), scene.fluid.eos_exponent);
+        let eos = scene.eos();
         let gravity = Vect::<D>::from_fn(|k, _| scene.fluid.gravity[k]);
         let gnorm = gravity.norm();
         let up = -gravity / gnorm;
@@ -105,7 +104,7 @@ impl<const D: usize> Solver<D> {
                     p[k] = fb.min[k] + (ik as f64 + 0.5) * dx;
                 }
                 let rho = if scene.fluid.hydrostatic_init && gnorm > 0.0 {
-                    eos.density(rho0 * gnorm * (top - up.dot(&p)))
+                    eos.density(eos.p_b + rho0 * gnorm * (top - up.dot(&p)))
                 } else {
                     rho0
                 };
@@ -128,7 +127,7 @@ impl<const D: usize> Solver<D> {
         let support = kernel.support();
         let c0 = scene.sound_speed();
         let rho0 = scene.fluid.rest_density;
-        let eos = Tait::new(rho0, c0, scene.fluid.eos_exponent);
+        let eos = scene.eos();
         let body = scene.body_acceleration();
         let gravity = Vect::<D>::from_fn(|k, _| body[k]);
         let mass = rho0 * dx.powi(D as i32);
