@@ -122,16 +122,21 @@ impl<const D: usize> Walls<D> {
 
     /// The velocity of a ghost of velocity v mirrored across wall `w`: the normal component
     /// as `mirrored_velocity`; on a no-slip wall the tangential ones reflected about the
-    /// wall's, 2 U_t − u_t.
+    /// wall's, 2 U_t − u_t. `fixed`: the wall's own velocity (the piston's, a moving face's)
+    /// is taken as zero (see `ghosts_of`).
     #[inline(always)]
-    fn mirror_velocity(&self, w: usize, v: &mut Vect<D>) {
+    fn mirror_velocity(&self, w: usize, v: &mut Vect<D>, fixed: bool) {
         let wall = &self.walls[w];
         let a = wall.axis;
-        v[a] = self.mirrored_velocity(w, v[a]);
+        v[a] = if fixed { -v[a] } else { self.mirrored_velocity(w, v[a]) };
         if wall.no_slip {
             for k in 0..D {
                 if k != a {
-                    v[k] = 2.0 * wall.velocity[k] - v[k];
+                    v[k] = if fixed {
+                        -v[k]
+                    } else {
+                        2.0 * wall.velocity[k] - v[k]
+                    };
                 }
             }
         }
@@ -206,6 +211,14 @@ impl<const D: usize> Walls<D> {
     }
 
     /// Emits the ghosts of particle (x, v, rho, id) as (source, ghost id), in a fixed order.
+    ///
+    /// A corner (edge) ghost is mirrored across each of its walls in turn. Across slip walls
+    /// each mirror changes only its own normal component, so the order does not matter and
+    /// the piston's velocity applies. With a no-slip wall among them the mirrors do not
+    /// commute when a wall moves (a lid meeting a fixed wall: u − 2U one way, u + 2U the
+    /// other), and the corner of a moving and a fixed wall is singular anyway: such a ghost
+    /// is mirrored as if every wall of the corner were fixed (its velocity the odd
+    /// extension of a field vanishing on both walls).
     #[inline]
     #[allow(clippy::too_many_arguments)]
     pub fn ghosts_of(
@@ -228,11 +241,17 @@ impl<const D: usize> Walls<D> {
             let mut gx = *x;
             let mut gv = *v;
             let mut mask = 0u64;
+            let corner = subset.count_ones() > 1;
+            let fixed = corner
+                && near[..n]
+                    .iter()
+                    .enumerate()
+                    .any(|(b, &w)| subset & (1 << b) != 0 && self.walls[w].no_slip);
             for (b, &w) in near[..n].iter().enumerate() {
                 if subset & (1 << b) != 0 {
                     let wall = self.walls[w];
                     gx[wall.axis] = 2.0 * wall.pos - gx[wall.axis];
-                    self.mirror_velocity(w, &mut gv);
+                    self.mirror_velocity(w, &mut gv, fixed);
                     mask |= 1 << w;
                 }
             }
