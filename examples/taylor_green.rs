@@ -7,7 +7,7 @@
 //!
 //! cargo run --release --example taylor_green -- --n 100 [--kernel gaussian]
 //!     [--h-over-dx 1.33] [--re 100] [--end 2] [--every 0.1] [--c0 10] [--out tg.csv]
-//!     [--delta 0.1] [--integrator rk2] [--pb 0]
+//!     [--delta 0.1] [--integrator rk2] [--pb 0] [--shift A]
 //!
 //! Scripts: scripts/taylor_green.sh runs the resolutions and kernels of docs/VALIDATION.md.
 
@@ -39,6 +39,9 @@ struct Args {
     delta: f64,
     #[arg(long, default_value = "rk2")]
     integrator: String,
+    /// particle shifting coefficient A (0: none)
+    #[arg(long, default_value_t = 0.0)]
+    shift: f64,
     /// background pressure in units of ρ0 U² (0: none)
     #[arg(long, default_value_t = 0.0)]
     pb: f64,
@@ -56,6 +59,11 @@ fn main() {
     } else {
         "\"none\"".into()
     };
+    let shifting = if a.shift > 0.0 {
+        format!("shifting = {{ coefficient = {} }}", a.shift)
+    } else {
+        String::new()
+    };
     let text = format!(
         r#"dim = 2
 end_time = {end}
@@ -70,6 +78,7 @@ h_over_dx = {hdx}
 integrator = "{integrator}"
 viscosity = {{ laminar = {nu} }}
 density_diffusion = {diffusion}
+{shifting}
 [tank]
 min = [0.0, 0.0]
 max = [1.0, 1.0]

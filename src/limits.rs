@@ -257,6 +257,30 @@ pub fn warnings(scene: &Scene, end: f64) -> Vec<String> {
         ));
     }
     let n = &scene.numerics;
+    if n.shifting.is_some() {
+        let t = &scene.tank;
+        let open: Vec<&str> = [
+            crate::scene::WallName::Left,
+            crate::scene::WallName::Right,
+            crate::scene::WallName::Bottom,
+            crate::scene::WallName::Top,
+            crate::scene::WallName::Front,
+            crate::scene::WallName::Back,
+        ]
+        .into_iter()
+        .filter_map(|w| {
+            let (axis, _) = w.axis_side(scene.dim)?;
+            let periodic = t.periodic.iter().any(|a| a.index() == axis);
+            (!periodic && !t.walls.contains(&w)).then_some(w.as_str())
+        })
+        .collect();
+        if !open.is_empty() {
+            w.push(format!(
+                "numerics.shifting: the tank's faces {open:?} are open (a free surface?); \
+                 shifting pulls the particles of a free surface into the fluid"
+            ));
+        }
+    }
     let h = n.h_over_dx * n.dx;
     let c0 = scene.sound_speed();
     let steps = steps_to(scene, end);

@@ -128,7 +128,11 @@ impl<const D: usize> Walls<D> {
     fn mirror_velocity(&self, w: usize, v: &mut Vect<D>, fixed: bool) {
         let wall = &self.walls[w];
         let a = wall.axis;
-        v[a] = if fixed { -v[a] } else { self.mirrored_velocity(w, v[a]) };
+        v[a] = if fixed {
+            -v[a]
+        } else {
+            self.mirrored_velocity(w, v[a])
+        };
         if wall.no_slip {
             for k in 0..D {
                 if k != a {

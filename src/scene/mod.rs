@@ -158,6 +158,17 @@ pub struct Numerics {
     /// The step fails when some particle has |rho/rho0 - 1| above this.
     #[serde(default = "default_density_limit")]
     pub density_drift_limit: f64,
+    /// Particle shifting (Lind et al. 2012), for flows without a free surface.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shifting: Option<Shifting>,
+}
+
+/// `numerics.shifting`: δr = −A h U dt ∇C after each step.
+#[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct Shifting {
+    /// A (Skillen et al. 2013 use 2)
+    pub coefficient: f64,
 }
 
 /// A block of fluid filled with particles on a Cartesian lattice of spacing dx.
@@ -393,6 +404,9 @@ impl Scene {
             ));
         }
         n.viscosity.validate()?;
+        if let Some(sh) = n.shifting {
+            check_positive("numerics.shifting.coefficient", sh.coefficient)?;
+        }
         if let DensityDiffusion::Delta(a) = n.density_diffusion {
             check_finite("numerics.density_diffusion.delta", a)?;
             if a < 0.0 {

@@ -156,6 +156,7 @@ impl<const D: usize> Solver<D> {
             alpha,
             nu,
             delta,
+            shifting: num.shifting.map_or(0.0, |s| s.coefficient),
             eos,
             gravity,
         };

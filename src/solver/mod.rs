@@ -271,6 +271,22 @@ impl<const D: usize> Solver<D> {
         permute(&mut self.ids, si, &perm);
     }
 
+    /// Particle shifting (terms::lind2012_shifting) of the work state, from the
+    /// concentration gradient of the last evaluation; `u_dt` = max |u| · dt.
+    fn shift(&mut self, u_dt: f64) {
+        let nb = self.nb.borrow();
+        let d = nb.derivs();
+        let (a, h) = (self.pp.shifting, self.pp.h);
+        self.w.update(|i, x, _, _| {
+            *x += crate::terms::lind2012_shifting::displacement(
+                &d.concentration_gradient(i),
+                a,
+                h,
+                u_dt,
+            );
+        });
+    }
+
     /// Puts the piston (if any) where it stands at time t.
     fn place_piston(&mut self, t: f64) {
         if let Some(wm) = &self.wavemaker {
@@ -308,9 +324,9 @@ impl<const D: usize> Solver<D> {
         self.stats.ghosts = nb.ghost_count() as u64;
     }
 
-    /// Adaptive dt from the current velocities and the accelerations just evaluated, and
-    /// what set it.
-    fn choose_dt(&self) -> (f64, DtLimit) {
+    /// Adaptive dt from the current velocities and the accelerations just evaluated, what
+    /// set it, and max |u| (over every rank).
+    fn choose_dt(&self) -> (f64, DtLimit, f64) {
         let vmax2 = self
             .s
             .v
@@ -345,7 +361,7 @@ impl<const D: usize> Solver<D> {
         } else {
             DtLimit::Viscous
         };
-        (dt, limit)
+        (dt, limit, vmax)
     }
 
     /// The error of a step whose dt collapsed (below limits::DT_COLLAPSE · h / c0) or
@@ -509,7 +525,7 @@ impl<const D: usize> Solver<D> {
             )));
         }
         self.eval(false, self.time);
-        let (own, limit) = self.choose_dt();
+        let (own, limit, vmax) = self.choose_dt();
         let dt = own.min(dt_max);
         let t_new = if dt_max.is_finite() && dt == dt_max {
             self.time + dt_max
@@ -531,6 +547,9 @@ impl<const D: usize> Solver<D> {
             IntegratorKind::Verlet => self.verlet(dt),
         }
         self.place_piston(t_new);
+        if self.pp.shifting > 0.0 {
+            self.shift(vmax * dt);
+        }
         if let Some(z) = self.damping {
             self.w.update(|_, x, v, _| {
                 let f = z.factor(x[0], dt);

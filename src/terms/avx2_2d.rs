@@ -54,6 +54,16 @@ pub unsafe fn run<T: Terms>(
         mx: out.0,
         my: unsafe { out.0.add(stride) },
         mc: unsafe { out.0.add(2 * stride) },
+        msx: if T::SHIFTING {
+            unsafe { out.0.add(3 * stride) }
+        } else {
+            std::ptr::null_mut()
+        },
+        msy: if T::SHIFTING {
+            unsafe { out.0.add(4 * stride) }
+        } else {
+            std::ptr::null_mut()
+        },
         gravity: [pp.gravity[0], pp.gravity[1]],
         vscale: _mm256_set1_pd(tscale),
         vs2: _mm256_set1_pd(pp.s2),
@@ -83,6 +93,9 @@ struct Avx<'a, T: Terms> {
     mx: *mut f64,
     my: *mut f64,
     mc: *mut f64,
+    /// the concentration gradient (shifting only)
+    msx: *mut f64,
+    msy: *mut f64,
     gravity: [f64; 2],
     vscale: __m256d,
     vs2: __m256d,
@@ -107,6 +120,8 @@ struct Pass {
     sax: __m256d,
     say: __m256d,
     sc: __m256d,
+    ssx: __m256d,
+    ssy: __m256d,
 }
 
 impl<T: Terms> Avx<'_, T> {
@@ -187,6 +202,10 @@ impl<T: Terms> Avx<'_, T> {
                     p.say = _mm256_fnmadd_pd(lam, dvy, p.say);
                 }
                 p.sc = pair::own_continuity::<T, V4>(&pair, &t, V4(p.sc)).0;
+                if T::SHIFTING {
+                    p.ssx = pair::shift_own(&pair, V4(dx), V4(p.ssx)).0;
+                    p.ssy = pair::shift_own(&pair, V4(dy), V4(p.ssy)).0;
+                }
                 cnt += (m as u32).count_ones();
             }
             if SCAT {
@@ -205,6 +224,13 @@ impl<T: Terms> Avx<'_, T> {
                     _mm256_storeu_pd(ox, upd(_mm256_loadu_pd(ox), dx, dvx));
                     _mm256_storeu_pd(oy, upd(_mm256_loadu_pd(oy), dy, dvy));
                     _mm256_storeu_pd(oc, _mm256_add_pd(_mm256_loadu_pd(oc), c));
+                    if T::SHIFTING {
+                        let (sx, sy) = (self.msx.add(j), self.msy.add(j));
+                        let nx = pair::shift_neighbour(&pair, V4(dx), V4(_mm256_loadu_pd(sx)));
+                        let ny = pair::shift_neighbour(&pair, V4(dy), V4(_mm256_loadu_pd(sy)));
+                        _mm256_storeu_pd(sx, nx.0);
+                        _mm256_storeu_pd(sy, ny.0);
+                    }
                 } else {
                     // the last, partial group: never touch slots past the range
                     // (they may belong to another task)
@@ -215,6 +241,15 @@ impl<T: Terms> Avx<'_, T> {
                     _mm256_maskstore_pd(ox, vm, upd(lx, dx, dvx));
                     _mm256_maskstore_pd(oy, vm, upd(ly, dy, dvy));
                     _mm256_maskstore_pd(oc, vm, _mm256_add_pd(lc, c));
+                    if T::SHIFTING {
+                        let (sx, sy) = (self.msx.add(j), self.msy.add(j));
+                        let nx =
+                            pair::shift_neighbour(&pair, V4(dx), V4(_mm256_maskload_pd(sx, vm)));
+                        let ny =
+                            pair::shift_neighbour(&pair, V4(dy), V4(_mm256_maskload_pd(sy, vm)));
+                        _mm256_maskstore_pd(sx, vm, nx.0);
+                        _mm256_maskstore_pd(sy, vm, ny.0);
+                    }
                 }
                 // owned neighbours j count this pair on their side
                 let ord = _mm_loadu_si128(self.order.add(j) as *const __m128i);
@@ -259,6 +294,10 @@ impl<T: Terms> PairRows for Avx<'_, T> {
                 *self.mx.add(s) = 0.0;
                 *self.my.add(s) = 0.0;
                 *self.mc.add(s) = 0.0;
+                if T::SHIFTING {
+                    *self.msx.add(s) = 0.0;
+                    *self.msy.add(s) = 0.0;
+                }
             }
         }
     }
@@ -287,6 +326,8 @@ impl<T: Terms> PairRows for Avx<'_, T> {
                 sax: _mm256_setzero_pd(),
                 say: _mm256_setzero_pd(),
                 sc: _mm256_setzero_pd(),
+                ssx: _mm256_setzero_pd(),
+                ssy: _mm256_setzero_pd(),
             }
         }
     }
@@ -317,6 +358,10 @@ impl<T: Terms> PairRows for Avx<'_, T> {
             let c = *self.mc.add(i) + hsum(p.sc);
             let vol = *self.pvol.add(i);
             *self.mc.add(i) = pair::density_rate::<T>(c, p.rho, vol);
+            if T::SHIFTING {
+                *self.msx.add(i) = (*self.msx.add(i) + hsum(p.ssx)) / vol;
+                *self.msy.add(i) = (*self.msy.add(i) + hsum(p.ssy)) / vol;
+            }
         }
     }
 }

@@ -15,6 +15,7 @@
 #[cfg(target_arch = "x86_64")]
 pub mod avx2_2d;
 pub mod lanes;
+pub mod lind2012_shifting;
 pub mod molteni2009_diffusion;
 pub mod monaghan1992_viscosity;
 pub mod morris1997_laminar;
@@ -44,6 +45,8 @@ pub struct PairParams<const D: usize> {
     pub nu: f64,
     /// density diffusion δ (0: off)
     pub delta: f64,
+    /// particle shifting coefficient A (0: off); the loop then also computes ∇C
+    pub shifting: f64,
     pub eos: Tait,
     pub gravity: Vect<D>,
 }
@@ -66,8 +69,9 @@ pub struct Neighborhood<const D: usize> {
     nf: usize,
     /// slot of each owned particle
     slot_of: Vec<u32>,
-    /// the pair loop's output: acceleration components 0..D and the density rate (D), of
-    /// slot s at `out[c * stride + s]` (accumulators during the loop)
+    /// the pair loop's output: acceleration components 0..D, the density rate (D) and,
+    /// with particle shifting, the concentration gradient (D + 1..2D + 1), of slot s at
+    /// `out[c * stride + s]` (accumulators during the loop)
     out: Vec<f64>,
 }
 
@@ -91,6 +95,14 @@ impl<const D: usize> Derivs<'_, D> {
     #[inline(always)]
     pub fn drho(&self, i: usize) -> f64 {
         self.out[D * self.stride + self.slot_of[i] as usize]
+    }
+
+    /// The gradient of the particle concentration ∇C_i = Σ_j V_j ∇W_ij at owned particle
+    /// i (only after a pair loop with particle shifting, `PairParams::shifting` > 0).
+    #[inline(always)]
+    pub fn concentration_gradient(&self, i: usize) -> Vect<D> {
+        let s = self.slot_of[i] as usize;
+        Vect::<D>::from_fn(|k, _| self.out[(D + 1 + k) * self.stride + s])
     }
 
     /// Number of owned particles.
@@ -435,9 +447,18 @@ pub fn select<const D: usize>(pp: &PairParams<D>) -> ForceFn<D> {
     }
     fn diffusion<const D: usize, const A: bool, const L: bool>(pp: &PairParams<D>) -> ForceFn<D> {
         if pp.delta > 0.0 {
-            vector::<D, pair::With<A, L, true>>()
+            shifting::<D, A, L, true>(pp)
         } else {
-            vector::<D, pair::With<A, L, false>>()
+            shifting::<D, A, L, false>(pp)
+        }
+    }
+    fn shifting<const D: usize, const A: bool, const L: bool, const F: bool>(
+        pp: &PairParams<D>,
+    ) -> ForceFn<D> {
+        if pp.shifting > 0.0 {
+            vector::<D, pair::With<A, L, F, true>>()
+        } else {
+            vector::<D, pair::With<A, L, F, false>>()
         }
     }
     fn vector<const D: usize, T: Terms>() -> ForceFn<D> {
@@ -569,7 +590,7 @@ fn forces<const D: usize, T: Terms, const AVX: bool>(
     rho: &[f64],
 ) -> u64 {
     let nf = nb.nf;
-    let ncomp = D + 1;
+    let ncomp = if T::SHIFTING { 2 * D + 1 } else { D + 1 };
     let stride = nb.stride;
     let mut out = std::mem::take(&mut nb.out);
     reserve_with_headroom(&mut out, ncomp * stride);
@@ -640,8 +661,8 @@ mod tests {
     /// The symmetric loop (portable and, where the CPU has it, AVX2) against a brute-force
     /// gather of the seed's forms over every slot, on a perturbed cloud filling a tank with
     /// walls on every side (ghosts along walls and in corners), random velocities and
-    /// densities, with every combination of the artificial viscosity, the laminar viscosity and
-    /// the density diffusion.
+    /// densities, with every combination of the artificial viscosity, the laminar viscosity,
+    /// the density diffusion and the shifting's concentration gradient.
     fn check<const D: usize>(seed0: u64) {
         let walls = if D == 2 {
             r#"["left", "right", "bottom", "top"]"#
@@ -701,8 +722,9 @@ mod tests {
             hi[k] = 0.3 + support;
         }
         const NU: f64 = 0.05;
-        for combo in 0..8u32 {
+        for combo in 0..16u32 {
             let (visc, lam, diff) = (combo & 1 != 0, combo & 2 != 0, combo & 4 != 0);
+            let shift = combo & 8 != 0;
             let pp = PairParams::<D> {
                 table: GradTable::new(&kernel),
                 s2: support * support,
@@ -712,6 +734,7 @@ mod tests {
                 alpha: if visc { 0.05 } else { 0.0 },
                 nu: if lam { NU } else { 0.0 },
                 delta: if diff { 0.1 } else { 0.0 },
+                shifting: if shift { 2.0 } else { 0.0 },
                 eos,
                 gravity: Vect::<D>::from_fn(|k, _| if k == D - 1 { -9.81 } else { 0.0 }),
             };
@@ -730,6 +753,8 @@ mod tests {
                 let mut a_abs = 0.0;
                 let mut d = 0.0;
                 let mut d_abs = 0.0;
+                let mut gc = Vect::<D>::zeros();
+                let mut gc_abs = 0.0;
                 for s in 0..nb.len() {
                     if s == nb.slot_of[i] as usize {
                         continue;
@@ -768,23 +793,46 @@ mod tests {
                     if diff {
                         td += ds * molteni2009_diffusion::pair(rho[i], src.rho, f, src.vol);
                     }
+                    gc += src.vol * f * r;
+                    gc_abs += (src.vol * f * r).norm();
                     a += ta;
                     a_abs += ta.norm();
                     d += td;
                     d_abs += td.abs();
                 }
-                want.push((a + pp.gravity, d));
-                scale.push((a_abs + 9.81, d_abs + 1e-300));
+                want.push((a + pp.gravity, d, gc));
+                scale.push((a_abs + 9.81, d_abs + 1e-300, gc_abs + 1e-300));
             }
-            let mut variants: Vec<ForceFn<D>> = vec![match (visc, lam, diff) {
-                (false, false, false) => forces::<D, pair::With<false, false, false>, false>,
-                (true, false, false) => forces::<D, pair::With<true, false, false>, false>,
-                (false, true, false) => forces::<D, pair::With<false, true, false>, false>,
-                (true, true, false) => forces::<D, pair::With<true, true, false>, false>,
-                (false, false, true) => forces::<D, pair::With<false, false, true>, false>,
-                (true, false, true) => forces::<D, pair::With<true, false, true>, false>,
-                (false, true, true) => forces::<D, pair::With<false, true, true>, false>,
-                (true, true, true) => forces::<D, pair::With<true, true, true>, false>,
+            let mut variants: Vec<ForceFn<D>> = vec![if shift {
+                match (visc, lam, diff) {
+                    (false, false, false) => {
+                        forces::<D, pair::With<false, false, false, true>, false>
+                    }
+                    (true, false, false) => {
+                        forces::<D, pair::With<true, false, false, true>, false>
+                    }
+                    (false, true, false) => {
+                        forces::<D, pair::With<false, true, false, true>, false>
+                    }
+                    (true, true, false) => forces::<D, pair::With<true, true, false, true>, false>,
+                    (false, false, true) => {
+                        forces::<D, pair::With<false, false, true, true>, false>
+                    }
+                    (true, false, true) => forces::<D, pair::With<true, false, true, true>, false>,
+                    (false, true, true) => forces::<D, pair::With<false, true, true, true>, false>,
+                    (true, true, true) => forces::<D, pair::With<true, true, true, true>, false>,
+                }
+            } else {
+                match (visc, lam, diff) {
+                    (false, false, false) => forces::<D, pair::With<false, false, false>, false>,
+                    (true, false, false) => forces::<D, pair::With<true, false, false>, false>,
+                    (false, true, false) => forces::<D, pair::With<false, true, false>, false>,
+                    (true, true, false) => forces::<D, pair::With<true, true, false>, false>,
+                    (false, false, true) => forces::<D, pair::With<false, false, true>, false>,
+                    (true, false, true) => forces::<D, pair::With<true, false, true>, false>,
+                    (false, true, true) => forces::<D, pair::With<false, true, true>, false>,
+                    (true, true, true) => forces::<D, pair::With<true, true, true>, false>,
+                }
             }];
             if simd_available() {
                 variants.push(select::<D>(&pp));
@@ -802,10 +850,14 @@ mod tests {
                     );
                     let dr = nb.derivs();
                     for i in 0..x.len() {
-                        let (a, d) = want[i];
-                        let (sa, sd) = scale[i];
+                        let (a, d, gc) = want[i];
+                        let (sa, sd, sg) = scale[i];
                         let ea = (dr.acc(i) - a).norm() / sa;
                         let ed = (dr.drho(i) - d).abs() / sd;
+                        if shift {
+                            let eg = (dr.concentration_gradient(i) - gc).norm() / sg;
+                            assert!(eg < 1e-12, "D = {D} combo {combo} particle {i}: grad C");
+                        }
                         assert!(
                             ea < 1e-12 && ed < 1e-12,
                             "D = {D} visc {visc} lam {lam} diff {diff} variant {vi} threads {threads} \

@@ -8,6 +8,7 @@
 
 use super::PairParams;
 use super::lanes::Lanes;
+use super::lind2012_shifting as shifting;
 use super::morris1997_laminar as laminar;
 use super::{molteni2009_diffusion as diffusion, monaghan1992_viscosity as artificial};
 
@@ -19,17 +20,26 @@ pub trait Terms: Send + Sync + 'static {
     const LAMINAR: bool;
     /// Molteni & Colagrossi (2009) density diffusion.
     const DIFFUSION: bool;
+    /// The concentration gradient of particle shifting (Lind et al. 2012): the loop
+    /// also sums Σ_j V_j ∇W_ij (`lind2012_shifting`).
+    const SHIFTING: bool;
     /// Whether the loop reads the neighbours' densities.
     const RHO: bool = Self::ARTIFICIAL || Self::DIFFUSION;
 }
 
 /// The terms given as constants.
-pub struct With<const ARTIFICIAL: bool, const LAMINAR: bool, const DIFFUSION: bool>;
+pub struct With<
+    const ARTIFICIAL: bool,
+    const LAMINAR: bool,
+    const DIFFUSION: bool,
+    const SHIFTING: bool = false,
+>;
 
-impl<const A: bool, const L: bool, const F: bool> Terms for With<A, L, F> {
+impl<const A: bool, const L: bool, const F: bool, const S: bool> Terms for With<A, L, F, S> {
     const ARTIFICIAL: bool = A;
     const LAMINAR: bool = L;
     const DIFFUSION: bool = F;
+    const SHIFTING: bool = S;
 }
 
 /// Every term's constants in lane form, made once per loop.
@@ -116,6 +126,18 @@ pub fn neighbour_continuity<T: Terms, L: Lanes>(p: &Pair<L>, t: &PairTerms<L>) -
     } else {
         p.w.mul(p.dvdx)
     }
+}
+
+/// i's concentration-gradient sum with the pair's term (`lind2012_shifting`).
+#[inline(always)]
+pub fn shift_own<L: Lanes>(p: &Pair<L>, dx: L, sum: L) -> L {
+    shifting::own(p.w, dx, sum)
+}
+
+/// j's concentration-gradient sum with the pair's term (`lind2012_shifting`).
+#[inline(always)]
+pub fn shift_neighbour<L: Lanes>(p: &Pair<L>, dx: L, sum: L) -> L {
+    shifting::neighbour(p.w, dx, sum)
 }
 
 /// dρ_i/dt from i's complete continuity sum c (i's density ρ_i, volume V_i).

@@ -63,6 +63,8 @@ struct PortablePass<const D: usize> {
     rho: f64,
     sa: [[f64; LANES]; D],
     sc: [f64; LANES],
+    /// the concentration gradient's partial sums (shifting)
+    ss: [[f64; LANES]; D],
 }
 
 #[allow(clippy::needless_range_loop)]
@@ -71,7 +73,8 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
 
     #[inline(always)]
     fn zero(&mut self, a: usize, b: usize) {
-        for c in 0..=D {
+        let ncomp = if T::SHIFTING { 2 * D + 1 } else { D + 1 };
+        for c in 0..ncomp {
             for s in a..b {
                 // SAFETY: s < stride; slots a..b belong to this chunk.
                 unsafe { *self.out.add(c * self.stride + s) = 0.0 };
@@ -98,6 +101,7 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
             rho,
             sa: [[0.0; LANES]; D],
             sc: [0.0; LANES],
+            ss: [[0.0; LANES]; D],
         }
     }
 
@@ -166,6 +170,11 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
                         }
                     }
                     p.sc[l] = pair::own_continuity::<T, f64>(&pair, &t, p.sc[l]);
+                    if T::SHIFTING {
+                        for kk in 0..D {
+                            p.ss[kk][l] = pair::shift_own(&pair, dx[kk][l], p.ss[kk][l]);
+                        }
+                    }
                     cnt += 1;
                 }
                 if scatter {
@@ -181,6 +190,12 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
                         }
                         let o = self.out.add(D * self.stride + s);
                         *o += c;
+                        if T::SHIFTING {
+                            for kk in 0..D {
+                                let o = self.out.add((D + 1 + kk) * self.stride + s);
+                                *o = pair::shift_neighbour(&pair, dx[kk][l], *o);
+                            }
+                        }
                     }
                     cnt += (self.order[s] < self.nf) as u64;
                 }
@@ -205,6 +220,12 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
             let o = self.out.add(D * self.stride + i);
             let c = *o + hsum(&p.sc);
             *o = pair::density_rate::<T>(c, p.rho, p.vol);
+            if T::SHIFTING {
+                for kk in 0..D {
+                    let o = self.out.add((D + 1 + kk) * self.stride + i);
+                    *o = (*o + hsum(&p.ss[kk])) / p.vol;
+                }
+            }
         }
     }
 }
