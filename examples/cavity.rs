@@ -7,7 +7,7 @@
 //! v_min = −0.24533 at x = 0.8047.
 //!
 //! cargo run --release --example cavity -- --n 100 [--re 100] [--end 20] [--c0 10]
-//!     [--kernel gaussian] [--h-over-dx 1.33] [--pb 0] [--every 1] [--out profiles.csv]
+//!     [--kernel gaussian] [--h-over-dx 1.33] [--pb 0] [--shift A] [--every 1] [--out profiles.csv]
 
 use clap::Parser;
 use houle::Simulation;
@@ -31,6 +31,9 @@ struct Args {
     /// background pressure in units of ρ0 U²
     #[arg(long, default_value_t = 0.0)]
     pb: f64,
+    /// particle shifting coefficient A (0: none)
+    #[arg(long, default_value_t = 0.0)]
+    shift: f64,
     /// density diffusion δ (0: none)
     #[arg(long, default_value_t = 0.1)]
     delta: f64,
@@ -83,6 +86,11 @@ fn main() {
     } else {
         "\"none\"".into()
     };
+    let shifting = if a.shift > 0.0 {
+        format!("shifting = {{ coefficient = {} }}", a.shift)
+    } else {
+        String::new()
+    };
     let text = format!(
         r#"dim = 2
 end_time = {end}
@@ -96,6 +104,7 @@ kernel = "{kernel}"
 h_over_dx = {hdx}
 viscosity = {{ laminar = {nu} }}
 density_diffusion = {diffusion}
+{shifting}
 [tank]
 min = [0.0, 0.0]
 max = [1.0, 1.0]

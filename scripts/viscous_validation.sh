@@ -1,33 +1,41 @@
 #!/usr/bin/env bash
 # The long viscous validation runs of docs/VALIDATION.md ("Viscous flow"): the Taylor-Green
 # vortex at Re = 100 on 50², 100², 200² particles with the Gaussian and the Wendland kernel,
-# and the lid-driven cavity at Re = 100 on 50² and 100². Logs and series in
-# validation/viscous/ (the summary lines are the last line of each .log).
-#   bash scripts/viscous_validation.sh [tg] [cavity]     (default: both)
-set -euo pipefail
+# without and with particle shifting (A = 20), and the lid-driven cavity at Re = 100 on 50²
+# and 100² (shifting A = 20). Logs and series in validation/viscous/ (the summary is the
+# last line of each .log; a run that fails says why there and the others go on).
+#   bash scripts/viscous_validation.sh [tg] [tg-shift] [cavity]     (default: all)
+set -uo pipefail
 cd "$(dirname "$0")/.."
 out=validation/viscous
 mkdir -p "$out"
-cargo build --release --example taylor_green --example cavity
+cargo build --release --example taylor_green --example cavity || exit 1
 what=("$@")
-[ ${#what[@]} -eq 0 ] && what=(tg cavity)
+[ ${#what[@]} -eq 0 ] && what=(tg tg-shift cavity)
+tg() {
+  local shift=$1
+  for k in "gaussian 1.33" "wendland 2.0"; do
+    set -- $k
+    for n in 50 100 200; do
+      local f="$out/tg_${1}_${n}_shift${shift}"
+      target/release/examples/taylor_green --n "$n" --kernel "$1" --h-over-dx "$2" \
+        --shift "$shift" --out "$f.csv" > "$f.log" 2>&1
+      tail -1 "$f.log"
+    done
+  done
+}
 for w in "${what[@]}"; do
   case $w in
-    tg)
-      for k in "gaussian 1.33" "wendland 2.0"; do
-        set -- $k
-        for n in 50 100 200; do
-          target/release/examples/taylor_green --n "$n" --kernel "$1" --h-over-dx "$2" \
-            --out "$out/tg_${1}_$n.csv" 2>&1 | tee "$out/tg_${1}_$n.log"
-        done
-      done
-      ;;
+    tg) tg 0 ;;
+    tg-shift) tg 20 ;;
     cavity)
       for n in 50 100; do
-        target/release/examples/cavity --n "$n" --end 30 --every 5 \
-          --out "$out/cavity_$n.csv" 2>&1 | tee "$out/cavity_$n.log"
+        f="$out/cavity_${n}_shift20"
+        target/release/examples/cavity --n "$n" --end 30 --every 5 --shift 20 \
+          --out "$f.csv" > "$f.log" 2>&1
+        grep -v '^ ' "$f.log" | tail -2
       done
       ;;
-    *) echo "unknown case $w (tg, cavity)" >&2; exit 2 ;;
+    *) echo "unknown case $w (tg, tg-shift, cavity)" >&2; exit 2 ;;
   esac
 done
