@@ -1,6 +1,7 @@
 //! Viscous flow (issue 13): laminar viscosity (Morris, Fox & Zhu 1997) with no-slip and
-//! moving walls and periodic axes, against the exact channel flows; momentum in a periodic
-//! box; bad input naming the key and the value.
+//! moving walls and periodic axes, against the exact channel flows; the Taylor–Green vortex
+//! with particle shifting; momentum in a periodic box; bad input naming the key and the
+//! value.
 //!
 //! Reference: Morris et al. (1997), J. Comput. Phys. 136, 214–226, section 4: a channel of
 //! width L = 1e-3 m, ν = 1e-6 m²/s, ρ = 1000 kg/m³; Couette with the upper plate at
@@ -361,4 +362,100 @@ fn bad_host_velocities_change_nothing() {
     let e = sim.set_velocities(&bad).unwrap_err();
     assert!(e.to_string().contains("uv[7] = NaN"), "{e}");
     assert_eq!(sim.velocities(), before);
+}
+
+/// The Taylor–Green vortex at Re = 100 (u = U sin 2πx cos 2πy, v = −U cos 2πx sin 2πy in
+/// the doubly periodic unit box), started by the host, on 50² particles with particle
+/// shifting (A = 20, the setting of docs/VALIDATION.md): at t = 2 the largest speed
+/// within 2 % of the exact U e^{−8π² t/Re} = 0.2062 U (the issue's bound, stated there at
+/// 100²; measured −0.4 % at 50², +1.5 % at 100²) and the L1 velocity error below 3 %
+/// (measured 1.4 %). Without shifting the particles fall into disorder and the same run
+/// loses 30 % (docs/VALIDATION.md): the test also checks that.
+#[test]
+fn taylor_green_decays_at_the_exact_rate_with_shifting() {
+    use houle::analysis::viscous_flows::taylor_green;
+    let run = |shift: Option<f64>| {
+        let shifting = shift.map_or(String::new(), |a| {
+            format!("shifting = {{ coefficient = {a} }}")
+        });
+        let text = format!(
+            r#"dim = 2
+end_time = 2.0
+[fluid]
+gravity = [0.0, 0.0]
+sound_speed = 10.0
+[numerics]
+dx = 0.02
+viscosity = {{ laminar = 0.01 }}
+density_diffusion = {{ delta = 0.1 }}
+{shifting}
+[tank]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+periodic = ["x", "y"]
+[[fluid_box]]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+"#
+        );
+        let mut sim = Simulation::from_toml_str(&text).unwrap();
+        assert!(sim.warnings().is_empty(), "{:?}", sim.warnings());
+        let uv: Vec<f64> = sim
+            .positions()
+            .chunks(2)
+            .flat_map(|p| {
+                let (u, v) = taylor_green(p[0], p[1], 0.0, 1.0, 100.0);
+                [u, v]
+            })
+            .collect();
+        sim.set_velocities(&uv).unwrap();
+        sim.advance(2.0).unwrap();
+        let (mut umax, mut err, mut norm) = (0.0f64, 0.0, 0.0);
+        for (p, w) in sim.positions().chunks(2).zip(sim.velocities().chunks(2)) {
+            let (ue, ve) = taylor_green(p[0], p[1], 2.0, 1.0, 100.0);
+            umax = umax.max(w[0].hypot(w[1]));
+            err += (w[0] - ue).abs() + (w[1] - ve).abs();
+            norm += ue.abs() + ve.abs();
+        }
+        let exact = (-16.0 * std::f64::consts::PI.powi(2) / 100.0).exp();
+        (umax / exact - 1.0, err / norm)
+    };
+    let (e, l1) = run(Some(20.0));
+    println!("with shifting: u_max {:+.2} %, L1 {l1:.4}", 100.0 * e);
+    assert!(e.abs() < 0.02, "u_max off by {e}");
+    assert!(l1 < 0.03, "L1 {l1}");
+    let (e0, l10) = run(None);
+    println!("without: u_max {:+.2} %, L1 {l10:.4}", 100.0 * e0);
+    assert!(
+        e0 < -0.2,
+        "without shifting the decay is {e0}: has the disorder gone?"
+    );
+}
+
+#[test]
+fn shifting_is_checked_and_warned_near_a_free_surface() {
+    let base = channel("gaussian", 1.33, "", "");
+    let with = |s: &str| {
+        base.replace(
+            "integrator = \"rk2\"",
+            &format!("integrator = \"rk2\"\n{s}"),
+        )
+    };
+    let e = scene_err(&with("shifting = { coefficient = -1.0 }"));
+    assert!(e.contains("numerics.shifting.coefficient = -1"), "{e}");
+    let e = scene_err(&with("shifting = { a = 1.0 }"));
+    assert!(e.contains("unknown field `a`"), "{e}");
+    // closed channel: no warning; with the top wall removed, the open top is named
+    let sim = Simulation::from_toml_str(&with("shifting = { coefficient = 2.0 }")).unwrap();
+    assert!(sim.warnings().iter().all(|w| !w.contains("shifting")));
+    let open = with("shifting = { coefficient = 2.0 }")
+        .replace("walls = [\"bottom\", \"top\"]", "walls = [\"bottom\"]");
+    let sim = Simulation::from_toml_str(&open).unwrap();
+    assert!(
+        sim.warnings()
+            .iter()
+            .any(|w| w.contains("numerics.shifting: the tank's faces [\"top\"] are open")),
+        "{:?}",
+        sim.warnings()
+    );
 }
