@@ -32,7 +32,9 @@ pub struct Wall {
     pub velocity: [f64; 3],
 }
 
-/// What the pair loop needs of a neighbour: position, velocity, volume m/rho, pressure, rho.
+/// What the pair loop needs of a neighbour: position, velocity, volume m/rho, pressure, rho,
+/// and the velocity the laminar viscosity sees (`vv`: a no-slip ghost's 2 U_wall − u; a
+/// fluid particle's or a slip ghost's is `v`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[repr(C)]
 pub struct Source<const D: usize> {
@@ -41,6 +43,7 @@ pub struct Source<const D: usize> {
     pub vol: f64,
     pub p: f64,
     pub rho: f64,
+    pub vv: Vect<D>,
 }
 
 /// Id bits reserved for the ghost mask (the id of a ghost is source_id | mask).
@@ -120,12 +123,12 @@ impl<const D: usize> Walls<D> {
         }
     }
 
-    /// The velocity of a ghost of velocity v mirrored across wall `w`: the normal component
-    /// as `mirrored_velocity`; on a no-slip wall the tangential ones reflected about the
-    /// wall's, 2 U_t − u_t. `fixed`: the wall's own velocity (the piston's, a moving face's)
-    /// is taken as zero (see `ghosts_of`).
+    /// The velocity the laminar viscosity sees in a ghost of velocity v mirrored across
+    /// wall `w`: the normal component as `mirrored_velocity`; on a no-slip wall the
+    /// tangential ones reflected about the wall's, 2 U_t − u_t. `fixed`: the wall's own
+    /// velocity (the piston's, a moving face's) is taken as zero (see `ghosts_of`).
     #[inline(always)]
-    fn mirror_velocity(&self, w: usize, v: &mut Vect<D>, fixed: bool) {
+    fn mirror_viscous_velocity(&self, w: usize, v: &mut Vect<D>, fixed: bool) {
         let wall = &self.walls[w];
         let a = wall.axis;
         v[a] = if fixed {
@@ -216,6 +219,17 @@ impl<const D: usize> Walls<D> {
 
     /// Emits the ghosts of particle (x, v, rho, id) as (source, ghost id), in a fixed order.
     ///
+    /// A ghost's velocity `v` (what the continuity equation, the artificial viscosity and
+    /// the density diffusion see) has the normal component reflected on every wall, slip or
+    /// no-slip: the wall is impermeable. Its viscous velocity `vv` (what the laminar
+    /// viscosity sees) also has the tangential components reflected about a no-slip wall's,
+    /// 2 U_t − u_t. Giving the no-slip velocity to the continuity equation too would make a
+    /// layer sliding along the wall look compressed or stretched wherever its speed varies
+    /// along it (pairs with a neighbour's ghost see 2 u_t across a tangential separation):
+    /// the dam break's front tip tore open at the bed. The split follows Adami, Hu & Adams
+    /// (2012, J. Comput. Phys. 231, 7057–7075), whose walls use the extrapolated no-slip
+    /// velocity only in the viscous term.
+    ///
     /// A corner (edge) ghost is mirrored across each of its walls in turn. Across slip walls
     /// each mirror changes only its own normal component, so the order does not matter and
     /// the piston's velocity applies. With a no-slip wall among them the mirrors do not
@@ -251,11 +265,13 @@ impl<const D: usize> Walls<D> {
                     .iter()
                     .enumerate()
                     .any(|(b, &w)| subset & (1 << b) != 0 && self.walls[w].no_slip);
+            let mut gvv = *v;
             for (b, &w) in near[..n].iter().enumerate() {
                 if subset & (1 << b) != 0 {
                     let wall = self.walls[w];
                     gx[wall.axis] = 2.0 * wall.pos - gx[wall.axis];
-                    self.mirror_velocity(w, &mut gv, fixed);
+                    gv[wall.axis] = self.mirrored_velocity(w, gv[wall.axis]);
+                    self.mirror_viscous_velocity(w, &mut gvv, fixed);
                     mask |= 1 << w;
                 }
             }
@@ -270,6 +286,7 @@ impl<const D: usize> Walls<D> {
                     vol,
                     p: pg,
                     rho,
+                    vv: gvv,
                 },
                 id | mask,
             );

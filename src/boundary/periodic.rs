@@ -133,6 +133,7 @@ impl<const D: usize> Periodic<D> {
                             vol,
                             p: pr,
                             rho: rho[i],
+                            vv: v[i],
                         });
                         ids.push(id[i] | bit);
                     }

@@ -182,7 +182,7 @@ impl<const D: usize> Solver<D> {
         }
         let (kernel, pp, force, dt_visc) = Self::pair_terms(&scene);
         let support = kernel.support();
-        let (viscous, delta) = (pp.alpha > 0.0, pp.delta);
+        let (viscous, delta, laminar) = (pp.alpha > 0.0, pp.delta, pp.nu > 0.0);
 
         let n = s.len();
         if n as u64 >= (1u64 << (64 - GHOST_BITS)) {
@@ -249,7 +249,7 @@ impl<const D: usize> Solver<D> {
             slabs,
             host_slabs: false,
             pstats: Cell::new(pstats),
-            nb: RefCell::new(Neighborhood::new(grid, viscous || delta > 0.0)),
+            nb: RefCell::new(Neighborhood::new(grid, viscous || delta > 0.0, laminar)),
             force,
             verlet_prev_valid: prev.is_some(),
             w: prev.unwrap_or_else(|| s.clone()),

@@ -42,6 +42,16 @@ pub unsafe fn run<T: Terms>(
         pvx: nb.comp(2).as_ptr(),
         pvy: nb.comp(3).as_ptr(),
         pvol: nb.comp(4).as_ptr(),
+        pvvx: if T::LAMINAR {
+            nb.viscous_velocity(0).as_ptr()
+        } else {
+            std::ptr::null()
+        },
+        pvvy: if T::LAMINAR {
+            nb.viscous_velocity(1).as_ptr()
+        } else {
+            std::ptr::null()
+        },
         pp: nb.comp(5).as_ptr(),
         prho: if T::RHO {
             nb.comp(6).as_ptr()
@@ -85,6 +95,9 @@ struct Avx<'a, T: Terms> {
     pvx: *const f64,
     pvy: *const f64,
     pvol: *const f64,
+    /// the viscous velocity (laminar only)
+    pvvx: *const f64,
+    pvvy: *const f64,
     pp: *const f64,
     prho: *const f64,
     order: *const u32,
@@ -114,6 +127,8 @@ struct Pass {
     y: __m256d,
     vx: __m256d,
     vy: __m256d,
+    vvx: __m256d,
+    vvy: __m256d,
     p: __m256d,
     vol: __m256d,
     vrho: __m256d,
@@ -194,12 +209,21 @@ impl<T: Terms> Avx<'_, T> {
             };
             let t = pair::terms::<T, V4>(&self.consts, &pair);
             let (q, lam) = (t.q.0, t.lam.0);
+            // the laminar term's velocity difference (no-slip ghosts: 2 U − u)
+            let (dvvx, dvvy) = if T::LAMINAR {
+                (
+                    _mm256_sub_pd(p.vvx, _mm256_loadu_pd(self.pvvx.add(j))),
+                    _mm256_sub_pd(p.vvy, _mm256_loadu_pd(self.pvvy.add(j))),
+                )
+            } else {
+                (dvx, dvy)
+            };
             if OWN {
                 p.sax = _mm256_fmadd_pd(q, dx, p.sax);
                 p.say = _mm256_fmadd_pd(q, dy, p.say);
                 if T::LAMINAR {
-                    p.sax = _mm256_fnmadd_pd(lam, dvx, p.sax);
-                    p.say = _mm256_fnmadd_pd(lam, dvy, p.say);
+                    p.sax = _mm256_fnmadd_pd(lam, dvvx, p.sax);
+                    p.say = _mm256_fnmadd_pd(lam, dvvy, p.say);
                 }
                 p.sc = pair::own_continuity::<T, V4>(&pair, &t, V4(p.sc)).0;
                 if T::SHIFTING {
@@ -221,8 +245,8 @@ impl<T: Terms> Avx<'_, T> {
                 };
                 let (ox, oy, oc) = (self.mx.add(j), self.my.add(j), self.mc.add(j));
                 if FULL {
-                    _mm256_storeu_pd(ox, upd(_mm256_loadu_pd(ox), dx, dvx));
-                    _mm256_storeu_pd(oy, upd(_mm256_loadu_pd(oy), dy, dvy));
+                    _mm256_storeu_pd(ox, upd(_mm256_loadu_pd(ox), dx, dvvx));
+                    _mm256_storeu_pd(oy, upd(_mm256_loadu_pd(oy), dy, dvvy));
                     _mm256_storeu_pd(oc, _mm256_add_pd(_mm256_loadu_pd(oc), c));
                     if T::SHIFTING {
                         let (sx, sy) = (self.msx.add(j), self.msy.add(j));
@@ -238,8 +262,8 @@ impl<T: Terms> Avx<'_, T> {
                     let lx = _mm256_maskload_pd(ox, vm);
                     let ly = _mm256_maskload_pd(oy, vm);
                     let lc = _mm256_maskload_pd(oc, vm);
-                    _mm256_maskstore_pd(ox, vm, upd(lx, dx, dvx));
-                    _mm256_maskstore_pd(oy, vm, upd(ly, dy, dvy));
+                    _mm256_maskstore_pd(ox, vm, upd(lx, dx, dvvx));
+                    _mm256_maskstore_pd(oy, vm, upd(ly, dy, dvvy));
                     _mm256_maskstore_pd(oc, vm, _mm256_add_pd(lc, c));
                     if T::SHIFTING {
                         let (sx, sy) = (self.msx.add(j), self.msy.add(j));
@@ -320,6 +344,16 @@ impl<T: Terms> PairRows for Avx<'_, T> {
                 y: _mm256_set1_pd(*self.py.add(i)),
                 vx: _mm256_set1_pd(*self.pvx.add(i)),
                 vy: _mm256_set1_pd(*self.pvy.add(i)),
+                vvx: if T::LAMINAR {
+                    _mm256_set1_pd(*self.pvvx.add(i))
+                } else {
+                    _mm256_setzero_pd()
+                },
+                vvy: if T::LAMINAR {
+                    _mm256_set1_pd(*self.pvvy.add(i))
+                } else {
+                    _mm256_setzero_pd()
+                },
                 p: _mm256_set1_pd(*self.pp.add(i)),
                 vol: _mm256_set1_pd(*self.pvol.add(i)),
                 vrho: _mm256_set1_pd(rho),

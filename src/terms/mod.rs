@@ -65,6 +65,10 @@ pub struct Neighborhood<const D: usize> {
     ghost_id: Vec<u64>,
     /// whether the density component is packed (only the viscous and diffusive terms read it)
     with_rho: bool,
+    /// whether the viscous velocity (`Source::vv`) is packed, at components vv_base..+D
+    /// (only the laminar viscosity reads it)
+    with_vv: bool,
+    vv_base: usize,
     /// number of owned fluid particles (input indices 0..nf)
     nf: usize,
     /// slot of each owned particle
@@ -119,8 +123,9 @@ impl<const D: usize> Derivs<'_, D> {
 pub const LANES: usize = 4;
 
 impl<const D: usize> Neighborhood<D> {
-    /// `with_rho`: pack the density too (for the viscous and diffusive terms).
-    pub fn new(grid: Grid<D>, with_rho: bool) -> Self {
+    /// `with_rho`: pack the density too (for the artificial viscosity and the diffusion);
+    /// `with_vv`: the viscous velocity (for the laminar viscosity).
+    pub fn new(grid: Grid<D>, with_rho: bool, with_vv: bool) -> Self {
         Neighborhood {
             grid,
             data: Vec::new(),
@@ -129,6 +134,8 @@ impl<const D: usize> Neighborhood<D> {
             ghosts: Vec::new(),
             ghost_id: Vec::new(),
             with_rho,
+            with_vv,
+            vv_base: 2 * D + 2 + with_rho as usize,
             nf: 0,
             slot_of: Vec::new(),
             out: Vec::new(),
@@ -174,6 +181,13 @@ impl<const D: usize> Neighborhood<D> {
         &self.data[c * self.stride..(c + 1) * self.stride]
     }
 
+    /// Component k of the viscous velocity, all slots plus padding (only when packed).
+    #[inline(always)]
+    pub fn viscous_velocity(&self, k: usize) -> &[f64] {
+        debug_assert!(self.with_vv);
+        self.comp(self.vv_base + k)
+    }
+
     /// The source in slot s.
     pub fn source(&self, s: usize) -> Source<D> {
         Source {
@@ -187,6 +201,14 @@ impl<const D: usize> Neighborhood<D> {
             } else {
                 f64::NAN
             },
+            vv: Vect::<D>::from_fn(|k, _| {
+                let c = if self.with_vv {
+                    self.vv_base + k
+                } else {
+                    D + k
+                };
+                self.data[c * self.stride + s]
+            }),
         }
     }
 
@@ -234,6 +256,7 @@ impl<const D: usize> Neighborhood<D> {
             vol: 0.0,
             p: 0.0,
             rho: 0.0,
+            vv: Vect::zeros(),
         };
         reserve_with_headroom(&mut self.ghosts, total);
         reserve_with_headroom(&mut self.ghost_id, total);
@@ -314,7 +337,7 @@ impl<const D: usize> Neighborhood<D> {
         let stride = n + LANES;
         self.len = n;
         self.stride = stride;
-        let ncomp = if self.with_rho { 2 * D + 3 } else { 2 * D + 2 };
+        let ncomp = self.vv_base + if self.with_vv { D } else { 0 };
         reserve_with_headroom(&mut self.data, stride * ncomp);
         self.data.resize(stride * ncomp, 0.0);
         self.nf = nf;
@@ -327,22 +350,23 @@ impl<const D: usize> Neighborhood<D> {
         const PACK: usize = 2048;
         let dp = SyncPtr(self.data.as_mut_ptr());
         let so = SyncPtr(self.slot_of.as_mut_ptr());
-        let with_rho = self.with_rho;
+        let (with_rho, with_vv, vv_base) = (self.with_rho, self.with_vv, self.vv_base);
         (0..n.div_ceil(PACK)).into_par_iter().for_each(|b| {
             let first = b * PACK;
             for (s, &k) in order[first..((b + 1) * PACK).min(n)].iter().enumerate() {
                 let (s, k) = (first + s, k as usize);
-                let (xs, vs, vol, p, r) = if k < nf {
+                let (xs, vs, vol, p, r, vv) = if k < nf {
                     // SAFETY: `order` is a permutation, so each owned index is written once.
                     unsafe { so.write(k, s as u32) };
                     let r = rho[k];
-                    (x[k], v[k], mass / r, eos.pressure(r), r)
+                    (x[k], v[k], mass / r, eos.pressure(r), r, v[k])
                 } else if k < nf + nh {
                     let r = halo.rho[k - nf];
-                    (halo.x[k - nf], halo.v[k - nf], mass / r, eos.pressure(r), r)
+                    let vh = halo.v[k - nf];
+                    (halo.x[k - nf], vh, mass / r, eos.pressure(r), r, vh)
                 } else {
                     let g = &ghosts[k - nf - nh];
-                    (g.x, g.v, g.vol, g.p, g.rho)
+                    (g.x, g.v, g.vol, g.p, g.rho, g.vv)
                 };
                 // SAFETY: slot s < n < stride, components < ncomp: inside `data`; each slot
                 // is written by one block only.
@@ -355,6 +379,11 @@ impl<const D: usize> Neighborhood<D> {
                     dp.write((2 * D + 1) * stride + s, p);
                     if with_rho {
                         dp.write((2 * D + 2) * stride + s, r);
+                    }
+                    if with_vv {
+                        for c in 0..D {
+                            dp.write((vv_base + c) * stride + s, vv[c]);
+                        }
                     }
                 }
             }
@@ -674,7 +703,8 @@ mod tests {
             "dim = {D}\nend_time = 1.0\n[fluid]\ngravity = {:?}\nreference_depth = 0.3\n\
              [numerics]\ndx = 0.02\nviscosity = {{ artificial = 0.05 }}\n\
              density_diffusion = {{ delta = 0.1 }}\n[tank]\nmin = {:?}\nmax = {:?}\n\
-             walls = {walls}\n[[fluid_box]]\nmin = {:?}\nmax = {:?}\n",
+             walls = {walls}\nwall_condition = {{ bottom = \"no_slip\", top = \"no_slip\" }}\n\
+             wall_velocity = {{ top = {:?} }}\n[[fluid_box]]\nmin = {:?}\nmax = {:?}\n",
             {
                 let mut g = vec(0.0);
                 g[D - 1] = -9.81;
@@ -682,6 +712,11 @@ mod tests {
             },
             vec(0.0),
             vec(0.3),
+            {
+                let mut u = vec(0.0);
+                u[0] = 0.7;
+                u
+            },
             vec(0.0),
             vec(0.3)
         );
@@ -738,7 +773,7 @@ mod tests {
                 eos,
                 gravity: Vect::<D>::from_fn(|k, _| if k == D - 1 { -9.81 } else { 0.0 }),
             };
-            let mut nb = Neighborhood::new(Grid::<D>::new(lo, hi, support), visc || diff);
+            let mut nb = Neighborhood::new(Grid::<D>::new(lo, hi, support), visc || diff, lam);
             nb.build(&walls, mass, &eos, &x, &v, &rho, &id, &Halo::default());
             assert!(nb.ghost_count() > 0);
             // brute force: every slot, the seed's forms written plainly
@@ -787,7 +822,9 @@ mod tests {
                         // with m_j = ρ_j V_j and μ = ρ0 ν
                         let two_mu = 2.0 * 1000.0 * NU;
                         let eta2 = 0.01 * h * h;
-                        ta += (src.vol * two_mu * f * r2 / (rho[i] * (r2 + eta2))) * dv;
+                        // the viscous velocity: a no-slip ghost's 2 U - u
+                        let dvv = v[i] - src.vv;
+                        ta += (src.vol * two_mu * f * r2 / (rho[i] * (r2 + eta2))) * dvv;
                     }
                     let mut td = rho[i] * src.vol * f * dv.dot(&r);
                     if diff {

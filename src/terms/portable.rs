@@ -58,6 +58,8 @@ struct PortablePass<const D: usize> {
     i: usize,
     x: [f64; D],
     v: [f64; D],
+    /// the viscous velocity (laminar only; else zeros)
+    vv: [f64; D],
     p: f64,
     vol: f64,
     rho: f64,
@@ -96,6 +98,13 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
             i,
             x: std::array::from_fn(|k| nb.comp(k)[i]),
             v: std::array::from_fn(|k| nb.comp(D + k)[i]),
+            vv: std::array::from_fn(|k| {
+                if T::LAMINAR {
+                    nb.viscous_velocity(k)[i]
+                } else {
+                    0.0
+                }
+            }),
             p: nb.comp(2 * D + 1)[i],
             vol: nb.comp(2 * D)[i],
             rho,
@@ -145,11 +154,17 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
                 }
                 let s = j + l;
                 let f = table.eval(r2[l]);
-                let mut dv = [0.0; D];
                 let mut dvdx = 0.0;
                 for kk in 0..D {
-                    dv[kk] = p.v[kk] - nb.comp(D + kk)[s];
-                    dvdx = dv[kk].mul_add(dx[kk][l], dvdx);
+                    let dv = p.v[kk] - nb.comp(D + kk)[s];
+                    dvdx = dv.mul_add(dx[kk][l], dvdx);
+                }
+                // the laminar term's velocity difference (no-slip ghosts: 2 U − u)
+                let mut dvv = [0.0; D];
+                if T::LAMINAR {
+                    for kk in 0..D {
+                        dvv[kk] = p.vv[kk] - nb.viscous_velocity(kk)[s];
+                    }
                 }
                 let pair = Pair {
                     f,
@@ -166,7 +181,7 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
                     for kk in 0..D {
                         p.sa[kk][l] = t.q.mul_add(dx[kk][l], p.sa[kk][l]);
                         if T::LAMINAR {
-                            p.sa[kk][l] = t.lam.neg_mul_add(dv[kk], p.sa[kk][l]);
+                            p.sa[kk][l] = t.lam.neg_mul_add(dvv[kk], p.sa[kk][l]);
                         }
                     }
                     p.sc[l] = pair::own_continuity::<T, f64>(&pair, &t, p.sc[l]);
@@ -185,7 +200,7 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
                             let o = self.out.add(kk * self.stride + s);
                             *o = t.q.neg_mul_add(dx[kk][l], *o);
                             if T::LAMINAR {
-                                *o = t.lam.mul_add(dv[kk], *o);
+                                *o = t.lam.mul_add(dvv[kk], *o);
                             }
                         }
                         let o = self.out.add(D * self.stride + s);

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The dam break revisited with viscous walls (issue 13, must show 4): Koshizuka & Oka
+# (scenes/koshizuka_oka.toml), Martin & Moyce n² = 2 (scenes/martin_moyce.toml) and
+# Lobovsky et al. (scenes/lobovsky.toml), each run as shipped (slip walls, artificial
+# viscosity 0.02, delta-SPH 0.1) and with the variants below; then
+# tools/dam_break_viscous.py prints the table of docs/VALIDATION.md ("Dam break
+# revisited"). Runs in validation/dam_break_viscous/<case>_<variant>/.
+#   bash scripts/dam_break_viscous.sh [VARIANT...]   (default: all)
+# Variants: slip (shipped), art0.1 (artificial viscosity 0.1), noslip (no-slip walls),
+# noslip_lam (no-slip and laminar nu = 1e-6 with the artificial 0.02), lam_only (no-slip,
+# laminar only: no artificial viscosity), noslip_lam_2x (noslip_lam at dx / 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=validation/dam_break_viscous
+mkdir -p "$out"
+cargo build --release --quiet
+houle=target/release/houle
+variants=("$@")
+[ ${#variants[@]} -eq 0 ] && variants=(slip art0.1 noslip noslip_lam lam_only noslip_lam_2x)
+transform() { # variant scene -> stdout
+  local v=$1 f=$2
+  case $v in
+    slip) cat "$f" ;;
+    art0.1) sed 's/^viscosity = .*/viscosity = { artificial = 0.1 }/' "$f" ;;
+    noslip) sed 's/^walls = \(.*\)/walls = \1\nwall_condition = "no_slip"/' "$f" ;;
+    noslip_lam) transform noslip "$f" |
+      sed 's/^viscosity = .*/viscosity = { artificial = 0.02, laminar = 1.0e-6 }/' ;;
+    lam_only) transform noslip "$f" | sed 's/^viscosity = .*/viscosity = { laminar = 1.0e-6 }/' ;;
+    noslip_lam_2x) transform noslip_lam "$f" | python3 -c '
+import re, sys
+t = sys.stdin.read()
+print(re.sub(r"(?m)^dx = (.*)$", lambda m: "dx = %r" % (float(m.group(1)) / 2), t), end="")' ;;
+    *) echo "unknown variant $v" >&2; exit 2 ;;
+  esac
+}
+for v in "${variants[@]}"; do
+  for c in ko:koshizuka_oka mm:martin_moyce lob:lobovsky; do
+    tag=${c%%:*} scene=scenes/${c#*:}.toml
+    transform "$v" "$scene" > "$out/${tag}_$v.toml"
+    if ! "$houle" run "$out/${tag}_$v.toml" --out "$out/${tag}_$v" --quiet \
+        > "$out/${tag}_$v.log" 2>&1; then
+      echo "$tag $v failed: $(tail -1 "$out/${tag}_$v.log")"
+    fi
+  done
+done
+python3 tools/dam_break_viscous.py "$out" "${variants[@]}"
