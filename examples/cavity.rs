@@ -11,6 +11,7 @@
 
 use clap::Parser;
 use houle::Simulation;
+use houle::analysis::viscous_flows::{GHIA_RE100, extremum};
 
 #[derive(Parser)]
 struct Args {
@@ -44,26 +45,6 @@ struct Args {
     /// the final centreline profiles (s, u(0.5, s), v(s, 0.5))
     #[arg(long)]
     out: Option<std::path::PathBuf>,
-}
-
-/// The extremum of samples (s_k, f_k) (the smallest with `min`), refined by the parabola
-/// through it and its two neighbours: (position, value).
-fn extremum(s: &[f64], f: &[f64], min: bool) -> (f64, f64) {
-    let sign = if min { 1.0 } else { -1.0 };
-    let k = (0..f.len())
-        .min_by(|&a, &b| (sign * f[a]).total_cmp(&(sign * f[b])))
-        .unwrap();
-    if k == 0 || k + 1 == f.len() {
-        return (s[k], f[k]);
-    }
-    let (fa, fb, fc) = (f[k - 1], f[k], f[k + 1]);
-    let h = s[k + 1] - s[k];
-    let den = fa - 2.0 * fb + fc;
-    if den == 0.0 {
-        return (s[k], fb);
-    }
-    let d = 0.5 * (fa - fc) / den;
-    (s[k] + d * h, fb - 0.25 * (fa - fc) * d)
 }
 
 fn main() {
@@ -141,9 +122,9 @@ max = [1.0, 1.0]
             "n = {} t = {t:.2}: u_min {umin:.5} at y {yu:.4} ({:+.2} %), v_max {vmax:.5} at x \
              {xv1:.4} ({:+.2} %), v_min {vmin:.5} at x {xv2:.4} ({:+.2} %) [{} steps, {:.0} s]",
             a.n,
-            pct(umin, -0.21090),
-            pct(vmax, 0.17527),
-            pct(vmin, -0.24533),
+            pct(umin, GHIA_RE100[0].1),
+            pct(vmax, GHIA_RE100[1].1),
+            pct(vmin, GHIA_RE100[2].1),
             sim.stats().steps,
             t0.elapsed().as_secs_f64()
         );

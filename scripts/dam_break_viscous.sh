@@ -6,9 +6,10 @@
 # tools/dam_break_viscous.py prints the table of docs/VALIDATION.md ("Dam break
 # revisited"). Runs in validation/dam_break_viscous/<case>_<variant>/.
 #   bash scripts/dam_break_viscous.sh [VARIANT...]   (default: all)
-# Variants: slip (shipped), art0.1 (artificial viscosity 0.1), noslip (no-slip walls),
-# noslip_lam (no-slip and laminar nu = 1e-6 with the artificial 0.02), lam_only (no-slip,
-# laminar only: no artificial viscosity), noslip_lam_2x (noslip_lam at dx / 2).
+# Variants: slip (shipped), art0.1 (artificial viscosity 0.1), noslip_lam (no-slip walls
+# and water's laminar nu = 1e-6 with the artificial 0.02), lam_only (the same without the
+# artificial viscosity), eddy (no-slip walls, nu = 1e-4: an eddy viscosity a hundred times
+# water's, a crude stand-in for turbulence), noslip_lam_2x (noslip_lam at dx / 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=validation/dam_break_viscous
@@ -16,7 +17,7 @@ mkdir -p "$out"
 cargo build --release --quiet
 houle=target/release/houle
 variants=("$@")
-[ ${#variants[@]} -eq 0 ] && variants=(slip art0.1 noslip noslip_lam lam_only noslip_lam_2x)
+[ ${#variants[@]} -eq 0 ] && variants=(slip art0.1 noslip_lam lam_only eddy noslip_lam_2x)
 transform() { # variant scene -> stdout
   local v=$1 f=$2
   case $v in
@@ -26,6 +27,8 @@ transform() { # variant scene -> stdout
     noslip_lam) transform noslip "$f" |
       sed 's/^viscosity = .*/viscosity = { artificial = 0.02, laminar = 1.0e-6 }/' ;;
     lam_only) transform noslip "$f" | sed 's/^viscosity = .*/viscosity = { laminar = 1.0e-6 }/' ;;
+    eddy) transform noslip "$f" |
+      sed 's/^viscosity = .*/viscosity = { artificial = 0.02, laminar = 1.0e-4 }/' ;;
     noslip_lam_2x) transform noslip_lam "$f" | python3 -c '
 import re, sys
 t = sys.stdin.read()

@@ -257,6 +257,18 @@ pub fn warnings(scene: &Scene, end: f64) -> Vec<String> {
         ));
     }
     let n = &scene.numerics;
+    let t = &scene.tank;
+    let no_slip = t
+        .walls
+        .iter()
+        .any(|w| t.wall_condition.of(*w) == crate::scene::WallCondition::NoSlip);
+    if no_slip && n.viscosity.laminar.is_none() {
+        w.push(
+            "tank.wall_condition: no-slip walls act through the laminar viscosity \
+             (numerics.viscosity.laminar); without it they are slip walls"
+                .to_string(),
+        );
+    }
     if n.shifting.is_some() {
         let t = &scene.tank;
         let open: Vec<&str> = [

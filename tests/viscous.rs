@@ -459,3 +459,84 @@ fn shifting_is_checked_and_warned_near_a_free_surface() {
         sim.warnings()
     );
 }
+
+/// The lid-driven cavity at Re = 100 (unit square, no-slip walls, lid at U = 1 m/s,
+/// ν = 0.01 m²/s, c0 = 10 U, shifting A = 20) on 40² particles: the centreline profiles
+/// averaged over 8 ≤ t ≤ 12 s (nine samples; single samples wander by ±1 % as particles
+/// pass the probes), their extrema within 3 % of Ghia, Ghia & Shin (1982) (measured −0.56 %,
+/// −1.38 %, +0.62 %; the issue's
+/// tolerance, stated there at 100²) and their positions within 0.02.
+#[test]
+fn lid_driven_cavity_matches_ghia_at_re_100() {
+    use houle::analysis::viscous_flows::{GHIA_RE100, extremum};
+    let m = 65;
+    let pos = |k: usize| (k as f64 + 0.5) / m as f64;
+    let mut probes = String::new();
+    for k in 0..m {
+        probes += &format!(
+            "[[probe]]\nname = \"c{k}\"\nkind = \"velocity\"\nposition = [0.5, {}]\n\
+             [[probe]]\nname = \"r{k}\"\nkind = \"velocity\"\nposition = [{}, 0.5]\n",
+            pos(k),
+            pos(k)
+        );
+    }
+    let text = format!(
+        r#"dim = 2
+end_time = 12.0
+[fluid]
+gravity = [0.0, 0.0]
+sound_speed = 10.0
+[numerics]
+dx = 0.025
+viscosity = {{ laminar = 0.01 }}
+density_diffusion = {{ delta = 0.1 }}
+shifting = {{ coefficient = 20.0 }}
+[tank]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+walls = ["left", "right", "bottom", "top"]
+wall_condition = "no_slip"
+wall_velocity = {{ top = [1.0, 0.0] }}
+[[fluid_box]]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+{probes}"#
+    );
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    assert!(sim.warnings().is_empty(), "{:?}", sim.warnings());
+    let (mut u, mut v) = (vec![0.0; m], vec![0.0; m]);
+    for k in 0..9 {
+        sim.advance(8.0 + 0.5 * k as f64).unwrap();
+        let p = sim.probe_values();
+        for j in 0..m {
+            u[j] += p[4 * j] / 9.0;
+            v[j] += p[4 * j + 3] / 9.0;
+        }
+    }
+    let s: Vec<f64> = (0..m).map(pos).collect();
+    let got = [
+        extremum(&s, &u, true),
+        extremum(&s, &v, false),
+        extremum(&s, &v, true),
+    ];
+    for (name, (g, r)) in ["u_min", "v_max", "v_min"]
+        .iter()
+        .zip(got.iter().zip(GHIA_RE100))
+    {
+        println!(
+            "{name}: {:.5} at {:.4} (Ghia {:.5} at {:.4}, {:+.2} %)",
+            g.1,
+            g.0,
+            r.1,
+            r.0,
+            100.0 * (g.1 / r.1 - 1.0)
+        );
+        assert!(
+            (g.1 / r.1 - 1.0).abs() < 0.03,
+            "{name} = {} vs {}",
+            g.1,
+            r.1
+        );
+        assert!((g.0 - r.0).abs() < 0.02, "{name} at {} vs {}", g.0, r.0);
+    }
+}

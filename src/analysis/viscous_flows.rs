@@ -56,6 +56,30 @@ pub fn taylor_green(x: f64, y: f64, t: f64, u: f64, re: f64) -> (f64, f64) {
     )
 }
 
+/// The lid-driven cavity at Re = 100 of Ghia, Ghia & Shin (1982, J. Comput. Phys. 48,
+/// 387–411, Tables I and II): the extrema of u along the vertical centreline and of v along
+/// the horizontal one, as (position, value): u_min at y, v_max and v_min at x.
+pub const GHIA_RE100: [(f64, f64); 3] = [(0.4531, -0.21090), (0.2344, 0.17527), (0.8047, -0.24533)];
+
+/// The extremum of samples f_k at positions s_k (the smallest with `min`, else the
+/// largest), refined by the parabola through it and its two neighbours: (position, value).
+pub fn extremum(s: &[f64], f: &[f64], min: bool) -> (f64, f64) {
+    let sign = if min { 1.0 } else { -1.0 };
+    let k = (0..f.len())
+        .min_by(|&a, &b| (sign * f[a]).total_cmp(&(sign * f[b])))
+        .expect("samples");
+    if k == 0 || k + 1 == f.len() {
+        return (s[k], f[k]);
+    }
+    let (fa, fb, fc) = (f[k - 1], f[k], f[k + 1]);
+    let den = fa - 2.0 * fb + fc;
+    if den == 0.0 {
+        return (s[k], fb);
+    }
+    let d = 0.5 * (fa - fc) / den;
+    (s[k] + d * (s[k + 1] - s[k]), fb - 0.25 * (fa - fc) * d)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -93,6 +117,26 @@ mod tests {
         let c = poiseuille(l / 2.0, 0.1, f, l, nu) / umax;
         let one_mode = 1.0 - 32.0 / PI.powi(3) * (-PI * PI * 0.1f64).exp();
         assert!((c - one_mode).abs() < 1e-3, "{c} vs {one_mode}");
+    }
+
+    #[test]
+    fn extremum_of_a_sampled_parabola_is_exact() {
+        let s: Vec<f64> = (0..11).map(|k| k as f64 * 0.1).collect();
+        let f: Vec<f64> = s
+            .iter()
+            .map(|x| 2.0 * (x - 0.437) * (x - 0.437) - 0.3)
+            .collect();
+        let (x, v) = extremum(&s, &f, true);
+        assert!(
+            (x - 0.437).abs() < 1e-12 && (v + 0.3).abs() < 1e-12,
+            "{x} {v}"
+        );
+        let g: Vec<f64> = f.iter().map(|v| -v).collect();
+        let (x, v) = extremum(&s, &g, false);
+        assert!(
+            (x - 0.437).abs() < 1e-12 && (v - 0.3).abs() < 1e-12,
+            "{x} {v}"
+        );
     }
 
     #[test]
