@@ -4,14 +4,15 @@
 //! y = 0.5 (`--samples` points each); the extrema, refined by a parabola through the
 //! three samples around each, are compared with Ghia, Ghia & Shin (1982), Tables I–II:
 //! at Re = 100, u_min = −0.21090 at y = 0.4531, v_max = 0.17527 at x = 0.2344,
-//! v_min = −0.24533 at x = 0.8047.
+//! v_min = −0.24533 at x = 0.8047; at Re = 1000 (`--re 1000`) with their Re = 1000 values
+//! (`GHIA_RE1000`).
 //!
 //! cargo run --release --example cavity -- --n 100 [--re 100] [--end 20] [--c0 10]
 //!     [--kernel gaussian] [--h-over-dx 1.33] [--pb 0] [--shift A] [--every 1] [--out profiles.csv]
 
 use clap::Parser;
 use houle::Simulation;
-use houle::analysis::viscous_flows::{GHIA_RE100, extremum};
+use houle::analysis::viscous_flows::{GHIA_RE100, GHIA_RE1000, extremum};
 
 #[derive(Parser)]
 struct Args {
@@ -103,6 +104,11 @@ max = [1.0, 1.0]
         hdx = a.h_over_dx,
     );
     let mut sim = Simulation::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}"));
+    let ghia = if a.re == 1000.0 {
+        GHIA_RE1000
+    } else {
+        GHIA_RE100
+    };
     let t0 = std::time::Instant::now();
     let s: Vec<f64> = (0..m).map(pos).collect();
     let mut k = 0;
@@ -122,9 +128,9 @@ max = [1.0, 1.0]
             "n = {} t = {t:.2}: u_min {umin:.5} at y {yu:.4} ({:+.2} %), v_max {vmax:.5} at x \
              {xv1:.4} ({:+.2} %), v_min {vmin:.5} at x {xv2:.4} ({:+.2} %) [{} steps, {:.0} s]",
             a.n,
-            pct(umin, GHIA_RE100[0].1),
-            pct(vmax, GHIA_RE100[1].1),
-            pct(vmin, GHIA_RE100[2].1),
+            pct(umin, ghia[0].1),
+            pct(vmax, ghia[1].1),
+            pct(vmin, ghia[2].1),
             sim.stats().steps,
             t0.elapsed().as_secs_f64()
         );

@@ -4,7 +4,8 @@
 # without and with particle shifting (A = 20), and the lid-driven cavity at Re = 100 on 50²
 # and 100² (shifting A = 20). Logs and series in validation/viscous/ (the summary is the
 # last line of each .log; a run that fails says why there and the others go on).
-#   bash scripts/viscous_validation.sh [tg] [tg-shift] [cavity]     (default: all)
+#   bash scripts/viscous_validation.sh [tg] [tg-shift] [cavity] [cavity1000]
+#   (default: tg tg-shift cavity; cavity1000: Re = 1000 on 100², to t = 60, a long run)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 out=validation/viscous
@@ -36,6 +37,12 @@ for w in "${what[@]}"; do
         grep -v '^ ' "$f.log" | tail -2
       done
       ;;
-    *) echo "unknown case $w (tg, tg-shift, cavity)" >&2; exit 2 ;;
+    cavity1000)
+      f="$out/cavity1000_100_shift20"
+      target/release/examples/cavity --n 100 --re 1000 --end 60 --every 5 --shift 20 \
+        --out "$f.csv" > "$f.log" 2>&1
+      grep -v '^ ' "$f.log" | tail -2
+      ;;
+    *) echo "unknown case $w (tg, tg-shift, cavity, cavity1000)" >&2; exit 2 ;;
   esac
 done

@@ -508,10 +508,10 @@ fn wave_channel_checkpoint_on_3_ranks_restarts_on_1_and_2() {
 /// Viscous flow (issue 13): a layer of water on a no-slip bed, periodic along x, its upper
 /// half started at 1 m/s (laminar and artificial viscosity): the particles cross the seam
 /// and the slabs' boundaries, the halo wraps around the periodic x (the last slab's
-/// particles are the first slab's neighbours). Bitwise serial on 2 and 3 ranks with
+/// particles are the first slab's neighbours). Bitwise serial on 1, 2 and 3 ranks with
 /// rebalancing every 17 steps.
 #[test]
-fn periodic_no_slip_flow_is_bitwise_serial_on_2_and_3_ranks() {
+fn periodic_no_slip_flow_is_bitwise_serial_on_1_2_3_ranks() {
     let sc = tmp("periodic_shear.toml");
     std::fs::write(
         &sc,
@@ -547,7 +547,7 @@ position = [0.3, 0.07]
     .unwrap();
     let args = ["--probe-every", "10", "--rebalance", "17"];
     let serial = run(0, 1, &sc, "periodic_serial.txt", &args);
-    for ranks in [2, 3] {
+    for ranks in [1, 2, 3] {
         let m = run(ranks, 1, &sc, &format!("periodic_{ranks}.txt"), &args);
         assert_same(
             &serial,

@@ -61,6 +61,10 @@ pub fn taylor_green(x: f64, y: f64, t: f64, u: f64, re: f64) -> (f64, f64) {
 /// the horizontal one, as (position, value): u_min at y, v_max and v_min at x.
 pub const GHIA_RE100: [(f64, f64); 3] = [(0.4531, -0.21090), (0.2344, 0.17527), (0.8047, -0.24533)];
 
+/// The same at Re = 1000 (Ghia et al. 1982, the sampled points nearest the extrema).
+pub const GHIA_RE1000: [(f64, f64); 3] =
+    [(0.1719, -0.38289), (0.1563, 0.37095), (0.9063, -0.51550)];
+
 /// The extremum of samples f_k at positions s_k (the smallest with `min`, else the
 /// largest), refined by the parabola through it and its two neighbours: (position, value).
 pub fn extremum(s: &[f64], f: &[f64], min: bool) -> (f64, f64) {
