@@ -9,7 +9,8 @@
 # Variants: slip (shipped), art0.1 (artificial viscosity 0.1), noslip_lam (no-slip walls
 # and water's laminar nu = 1e-6 with the artificial 0.02), lam_only (the same without the
 # artificial viscosity), eddy (no-slip walls, nu = 1e-4: an eddy viscosity a hundred times
-# water's, a crude stand-in for turbulence), noslip_lam_2x (noslip_lam at dx / 2).
+# water's, a crude stand-in for turbulence), eddy3e-5 and eddy3e-4 (the same with 3e-5 and
+# 3e-4 m²/s), eddy_slip (nu = 1e-4 with slip walls), noslip_lam_2x (noslip_lam at dx / 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=validation/dam_break_viscous
@@ -17,7 +18,7 @@ mkdir -p "$out"
 cargo build --release --quiet
 houle=target/release/houle
 variants=("$@")
-[ ${#variants[@]} -eq 0 ] && variants=(slip art0.1 noslip_lam lam_only eddy noslip_lam_2x)
+[ ${#variants[@]} -eq 0 ] && variants=(slip art0.1 noslip_lam lam_only eddy3e-5 eddy eddy3e-4 eddy_slip noslip_lam_2x)
 transform() { # variant scene -> stdout
   local v=$1 f=$2
   case $v in
@@ -29,6 +30,11 @@ transform() { # variant scene -> stdout
     lam_only) transform noslip "$f" | sed 's/^viscosity = .*/viscosity = { laminar = 1.0e-6 }/' ;;
     eddy) transform noslip "$f" |
       sed 's/^viscosity = .*/viscosity = { artificial = 0.02, laminar = 1.0e-4 }/' ;;
+    eddy3e-5) transform noslip "$f" |
+      sed 's/^viscosity = .*/viscosity = { artificial = 0.02, laminar = 3.0e-5 }/' ;;
+    eddy3e-4) transform noslip "$f" |
+      sed 's/^viscosity = .*/viscosity = { artificial = 0.02, laminar = 3.0e-4 }/' ;;
+    eddy_slip) sed 's/^viscosity = .*/viscosity = { artificial = 0.02, laminar = 1.0e-4 }/' "$f" ;;
     noslip_lam_2x) transform noslip_lam "$f" | python3 -c '
 import re, sys
 t = sys.stdin.read()
