@@ -9,11 +9,11 @@
 //!     [--h-over-dx 1.33] [--re 100] [--end 2] [--every 0.1] [--c0 10] [--out tg.csv]
 //!     [--delta 0.1] [--integrator rk2] [--pb 0] [--shift A]
 //!
-//! Scripts: scripts/taylor_green.sh runs the resolutions and kernels of docs/VALIDATION.md.
+//! scripts/viscous_validation.sh runs the resolutions and kernels of docs/VALIDATION.md.
 
 use clap::Parser;
 use houle::Simulation;
-use houle::analysis::viscous_flows::taylor_green;
+use houle::analysis::viscous_flows::{taylor_green_error, taylor_green_field};
 use std::io::Write;
 
 #[derive(Parser)]
@@ -95,14 +95,7 @@ max = [1.0, 1.0]
         integrator = a.integrator,
     );
     let mut sim = Simulation::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}"));
-    let uv: Vec<f64> = sim
-        .positions()
-        .chunks(2)
-        .flat_map(|p| {
-            let (u0, v0) = taylor_green(p[0], p[1], 0.0, u, a.re);
-            [u0, v0]
-        })
-        .collect();
+    let uv = taylor_green_field(&sim.positions(), 0.0, u, a.re);
     sim.set_velocities(&uv).unwrap();
     let mut out: Box<dyn Write> = match &a.out {
         Some(p) => Box::new(std::fs::File::create(p).unwrap()),
@@ -113,16 +106,9 @@ max = [1.0, 1.0]
     let mut k = 0;
     loop {
         let t = sim.time();
-        let (x, v) = (sim.positions(), sim.velocities());
-        let (mut umax, mut err, mut norm) = (0.0f64, 0.0, 0.0);
-        for (p, w) in x.chunks(2).zip(v.chunks(2)) {
-            let (ue, ve) = taylor_green(p[0], p[1], t, u, a.re);
-            umax = umax.max((w[0] * w[0] + w[1] * w[1]).sqrt());
-            err += (w[0] - ue).abs() + (w[1] - ve).abs();
-            norm += ue.abs() + ve.abs();
-        }
+        let (umax, l1) = taylor_green_error(&sim.positions(), &sim.velocities(), t, u, a.re);
         let exact = u * (-8.0 * std::f64::consts::PI.powi(2) * t / a.re).exp();
-        writeln!(out, "{t},{umax},{exact},{}", err / norm).unwrap();
+        writeln!(out, "{t},{umax},{exact},{l1}").unwrap();
         if t >= a.end - 1e-12 {
             eprintln!(
                 "n = {} {} h/dx = {}: t = {t:.3} u_max = {umax:.5} (exact {exact:.5}, {:+.2} %), \
@@ -131,7 +117,7 @@ max = [1.0, 1.0]
                 a.kernel,
                 a.h_over_dx,
                 100.0 * (umax / exact - 1.0),
-                err / norm,
+                l1,
                 sim.stats().steps,
                 t0.elapsed().as_secs_f64()
             );

@@ -373,7 +373,7 @@ fn bad_host_velocities_change_nothing() {
 /// loses 30 % (docs/VALIDATION.md): the test also checks that.
 #[test]
 fn taylor_green_decays_at_the_exact_rate_with_shifting() {
-    use houle::analysis::viscous_flows::taylor_green;
+    use houle::analysis::viscous_flows::{taylor_green_error, taylor_green_field};
     let run = |shift: Option<f64>| {
         let shifting = shift.map_or(String::new(), |a| {
             format!("shifting = {{ coefficient = {a} }}")
@@ -400,25 +400,12 @@ max = [1.0, 1.0]
         );
         let mut sim = Simulation::from_toml_str(&text).unwrap();
         assert!(sim.warnings().is_empty(), "{:?}", sim.warnings());
-        let uv: Vec<f64> = sim
-            .positions()
-            .chunks(2)
-            .flat_map(|p| {
-                let (u, v) = taylor_green(p[0], p[1], 0.0, 1.0, 100.0);
-                [u, v]
-            })
-            .collect();
+        let uv = taylor_green_field(&sim.positions(), 0.0, 1.0, 100.0);
         sim.set_velocities(&uv).unwrap();
         sim.advance(2.0).unwrap();
-        let (mut umax, mut err, mut norm) = (0.0f64, 0.0, 0.0);
-        for (p, w) in sim.positions().chunks(2).zip(sim.velocities().chunks(2)) {
-            let (ue, ve) = taylor_green(p[0], p[1], 2.0, 1.0, 100.0);
-            umax = umax.max(w[0].hypot(w[1]));
-            err += (w[0] - ue).abs() + (w[1] - ve).abs();
-            norm += ue.abs() + ve.abs();
-        }
+        let (umax, l1) = taylor_green_error(&sim.positions(), &sim.velocities(), 2.0, 1.0, 100.0);
         let exact = (-16.0 * std::f64::consts::PI.powi(2) / 100.0).exp();
-        (umax / exact - 1.0, err / norm)
+        (umax / exact - 1.0, l1)
     };
     let (e, l1) = run(Some(20.0));
     println!("with shifting: u_max {:+.2} %, L1 {l1:.4}", 100.0 * e);

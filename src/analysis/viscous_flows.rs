@@ -56,6 +56,31 @@ pub fn taylor_green(x: f64, y: f64, t: f64, u: f64, re: f64) -> (f64, f64) {
     )
 }
 
+/// The vortex's velocities at time t at the 2D positions `x` (x0, y0, x1, y1, ...), in the
+/// same layout (what `Simulation::set_velocities` takes).
+pub fn taylor_green_field(x: &[f64], t: f64, u: f64, re: f64) -> Vec<f64> {
+    x.chunks(2)
+        .flat_map(|p| {
+            let (a, b) = taylor_green(p[0], p[1], t, u, re);
+            [a, b]
+        })
+        .collect()
+}
+
+/// The largest speed of the velocities `v` at positions `x` (layout of
+/// `taylor_green_field`) and their L1 error Σ|u − u_exact| / Σ|u_exact| against the vortex
+/// at time t.
+pub fn taylor_green_error(x: &[f64], v: &[f64], t: f64, u: f64, re: f64) -> (f64, f64) {
+    let (mut umax, mut err, mut norm) = (0.0f64, 0.0, 0.0);
+    for (p, w) in x.chunks(2).zip(v.chunks(2)) {
+        let (ue, ve) = taylor_green(p[0], p[1], t, u, re);
+        umax = umax.max(w[0].hypot(w[1]));
+        err += (w[0] - ue).abs() + (w[1] - ve).abs();
+        norm += ue.abs() + ve.abs();
+    }
+    (umax, err / norm)
+}
+
 /// The lid-driven cavity at Re = 100 of Ghia, Ghia & Shin (1982, J. Comput. Phys. 48,
 /// 387–411, Tables I and II): the extrema of u along the vertical centreline and of v along
 /// the horizontal one, as (position, value): u_min at y, v_max and v_min at x.
@@ -150,5 +175,12 @@ mod tests {
         assert!(v.abs() < 1e-15);
         // the tabulated u_max at t = 2 for Re = 100: 0.2062 U
         assert!((u - 0.2062).abs() < 1e-4, "{u}");
+        // the exact field has no error, and its largest speed is the decayed U
+        let x: Vec<f64> = (0..400)
+            .flat_map(|k| [(k % 20) as f64 / 20.0, (k / 20) as f64 / 20.0])
+            .collect();
+        let v = taylor_green_field(&x, 2.0, 1.0, 100.0);
+        let (umax, l1) = taylor_green_error(&x, &v, 2.0, 1.0, 100.0);
+        assert!(l1 == 0.0 && (umax - u).abs() < 1e-12, "{umax} {l1}");
     }
 }
