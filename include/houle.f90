@@ -67,6 +67,7 @@ module houle
     public :: houle_warning_count, houle_warning_message
     public :: houle_save, houle_load, houle_load_mpi, houle_set_velocities
     public :: houle_set_wavemaker, houle_get_wavemaker, houle_reflection
+    public :: houle_plate_force
 
     !> Positions (m) into a rank-1 array (interleaved) or a (dim, n) array.
     interface houle_get_positions
@@ -182,6 +183,15 @@ module houle
             real(c_double), intent(inout) :: kr, h_incident, h_reflected
             integer(c_int32_t) :: s
         end function c_houle_reflection
+
+        function c_houle_plate_force(sim, name, force, moment) &
+            bind(C, name="houle_plate_force") result(s)
+            import :: c_ptr, c_char, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            character(kind=c_char), intent(in) :: name(*)
+            real(c_double), intent(inout) :: force(3), moment
+            integer(c_int32_t) :: s
+        end function c_houle_plate_force
 
         function c_houle_get_slab(sim, x_lo, x_hi) bind(C, name="houle_get_slab") result(s)
             import :: c_ptr, c_double, c_int32_t
@@ -647,6 +657,16 @@ contains
         integer, intent(out), optional :: status
         call finish(c_houle_reflection(sim, to_c(name), kr, h_incident, h_reflected), status)
     end subroutine houle_reflection
+
+    !> The pressure force (N/m: x, y and a zero third component in 2D) on the plate `name`
+    !> ([[plate]]) and its moment about the plate's centre (N m/m), now. Collective.
+    subroutine houle_plate_force(sim, name, force, moment, status)
+        type(c_ptr), intent(in) :: sim
+        character(len=*), intent(in) :: name
+        real(c_double), intent(inout) :: force(3), moment
+        integer, intent(out), optional :: status
+        call finish(c_houle_plate_force(sim, to_c(name), force, moment), status)
+    end subroutine houle_plate_force
 
     ! ---- state ------------------------------------------------------------------------------
 

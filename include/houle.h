@@ -579,6 +579,22 @@ houle_status houle_load_mpi(const char *path, int32_t comm, houle_sim **out);
 houle_status houle_set_velocities(houle_sim *sim, const double *uv, int64_t len);
 
 /**
+ * Writes the pressure force on the plate called `name` (`[[plate]]`) at the current time
+ * to `force[0..3]` (N per metre of span in 2D: x, y, and a zero third component) and its
+ * moment about the plate's centre to `*moment` (N·m/m, counter-clockwise positive): the
+ * faces' pressures, read just outside each face, integrated over the faces (the `force`
+ * probe's columns). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (not
+ * UTF-8), HOULE_ERR_NOT_FOUND (the message lists the scene's plates), HOULE_ERR_PANIC;
+ * the outputs are then untouched. Collective on an MPI simulation (the same name on every
+ * rank): every rank gets the same values, bitwise, whatever the decomposition.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `name` is NULL or NUL-terminated; `force` is NULL or
+ * points to 3 writable doubles; `moment` is NULL or writable.
+ */
+houle_status houle_plate_force(const houle_sim *sim, const char *name, double *force, double *moment);
+
+/**
  * Writes the number of warnings of the simulation to `*n` (0 when there are none).
  * Not collective (every rank has the same warnings).
  *
@@ -641,6 +657,22 @@ houle_status houle_get_wavemaker(const houle_sim *sim, double *displacement, dou
  * `h_incident` and `h_reflected` are NULL or point to a writable double each.
  */
 houle_status houle_reflection(const houle_sim *sim, const char *name, double *kr, double *h_incident, double *h_reflected);
+
+/**
+ * Writes the pressure force on the plate called `name` (`[[plate]]`) at the current time
+ * to `force[0..3]` (N per metre of span in 2D: x, y, and a zero third component) and its
+ * moment about the plate's centre to `*moment` (N·m/m, counter-clockwise positive): the
+ * faces' pressures, read just outside each face, integrated over the faces (the `force`
+ * probe's columns). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (not
+ * UTF-8), HOULE_ERR_NOT_FOUND (the message lists the scene's plates), HOULE_ERR_PANIC;
+ * the outputs are then untouched. Collective on an MPI simulation (the same name on every
+ * rank): every rank gets the same values, bitwise, whatever the decomposition.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `name` is NULL or NUL-terminated; `force` is NULL or
+ * points to 3 writable doubles; `moment` is NULL or writable.
+ */
+houle_status houle_plate_force(const houle_sim *sim, const char *name, double *force, double *moment);
 
 /**
  * Writes the number of warnings of the simulation to `*n` (0 when there are none).

@@ -1,19 +1,36 @@
-//! Numerical probes: interpolated pressure, surge front and wave-gauge elevation.
+//! Numerical probes: interpolated pressure, surge front, wave-gauge elevation, and the
+//! pressure force on a plate. Near a plate a probe sees what a particle there would: the
+//! slots on its side of the plate, and the ghosts of the faces it faces
+//! (`boundary::plates`).
 
+use crate::boundary::plates::PlateBox;
 use crate::kernel::Kernel;
 use crate::neighbors::Vect;
 use crate::terms::Neighborhood;
+
+/// Whether a probe at `point` sees slot s (always, away from plates).
+fn sees<const D: usize>(nb: &Neighborhood<D>, point: &Vect<D>) -> impl Fn(usize, &Vect<D>) -> bool {
+    let (plates, tags) = nb.plates();
+    let near = !tags.is_empty() && plates.tag(point, 0) != 0;
+    // far from every plate a point sees everything but the plates' ghosts
+    move |s, x| match (near, tags.get(s).copied().unwrap_or(0)) {
+        (_, 0) => true,
+        (false, t) => t < 2,
+        (true, t) => plates.visible(point, 1, x, t),
+    }
+}
 
 /// (Σ W vol, Σ W p vol) at `point` over fluid, halo and ghosts.
 fn sums<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &Vect<D>) -> (f64, f64) {
     let s2 = kernel.support() * kernel.support();
     let mut sw = 0.0;
     let mut swp = 0.0;
+    let sees = sees(nb, point);
     nb.grid.for_each_range(point, |a, b| {
         for slot in a..b {
             let src = nb.source(slot);
             let r2 = (point - src.x).norm_squared();
-            if r2 < s2 {
+            if r2 < s2 && sees(slot, &src.x) {
                 let w = kernel.w(r2.sqrt());
                 sw += w * src.vol;
                 swp += w * (src.p * src.vol);
@@ -30,11 +47,12 @@ pub fn velocity<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &V
     let s2 = kernel.support() * kernel.support();
     let mut sw = 0.0;
     let mut swu = Vect::<D>::zeros();
+    let sees = sees(nb, point);
     nb.grid.for_each_range(point, |a, b| {
         for slot in a..b {
             let src = nb.source(slot);
             let r2 = (point - src.x).norm_squared();
-            if r2 < s2 {
+            if r2 < s2 && sees(slot, &src.x) {
                 let w = kernel.w(r2.sqrt()) * src.vol;
                 sw += w;
                 swu += src.v * w;
@@ -120,4 +138,66 @@ pub fn front<const D: usize>(fluid_x: &[Vect<D>]) -> f64 {
         .iter()
         .map(|x| x[0])
         .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// One quadrature point of a plate's faces: where the pressure is read (`at`, just off
+/// the face), the point on the face, the outward normal's axis and sign, and the length
+/// (area in 3D) it stands for.
+#[derive(Debug, Clone, Copy)]
+pub struct FacePoint<const D: usize> {
+    pub at: Vect<D>,
+    pub on: Vect<D>,
+    pub axis: usize,
+    pub sign: f64,
+    pub area: f64,
+}
+
+/// The quadrature points of a 2D plate's four faces: the midpoints of segments no longer
+/// than dx/2 along each face, in a fixed order (faces by axis, min side first).
+pub fn face_points(b: &PlateBox<2>, dx: f64) -> Vec<FacePoint<2>> {
+    let mut out = Vec::new();
+    for face in 0..4 {
+        let (a, max_side) = (face / 2, face % 2 == 1);
+        let t = 1 - a;
+        let (sign, c) = if max_side {
+            (1.0, b.max[a])
+        } else {
+            (-1.0, b.min[a])
+        };
+        let len = b.max[t] - b.min[t];
+        let n = (len / (0.5 * dx)).ceil().max(1.0) as usize;
+        let ds = len / n as f64;
+        // the pressure is read 1e-6 dx outside, where the visibility test is unambiguous
+        let off = 1e-6 * dx;
+        for k in 0..n {
+            let mut on = Vect::<2>::zeros();
+            on[a] = c;
+            on[t] = b.min[t] + (k as f64 + 0.5) * ds;
+            let mut at = on;
+            at[a] += sign * off;
+            out.push(FacePoint {
+                at,
+                on,
+                axis: a,
+                sign,
+                area: ds,
+            });
+        }
+    }
+    out
+}
+
+/// The pressure force (x, y) and moment about `centre` of the pressures `p` read at the
+/// face points `pts` (summed in their order): F = −Σ p n dA, M = Σ (x − c) × dF.
+pub fn plate_load(pts: &[FacePoint<2>], p: &[f64], centre: &Vect<2>) -> [f64; 3] {
+    let (mut fx, mut fy, mut m) = (0.0, 0.0, 0.0);
+    for (q, &p) in pts.iter().zip(p) {
+        let mut df = [0.0; 2];
+        df[q.axis] = -p * q.sign * q.area;
+        let r = q.on - centre;
+        fx += df[0];
+        fy += df[1];
+        m += r[0] * df[1] - r[1] * df[0];
+    }
+    [fx, fy, m]
 }

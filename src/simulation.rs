@@ -304,6 +304,19 @@ impl Simulation {
     pub fn probe_index(&self, name: &str) -> Option<usize> {
         dispatch!(self, s => s.probe_index(name))
     }
+    /// The names of the scene's plates, in scene order.
+    pub fn plate_names(&self) -> Vec<String> {
+        dispatch!(self, s => s.scene().plate.iter().map(|p| p.name.clone()).collect())
+    }
+    /// The pressure force (x, y, z; z = 0 in 2D, N per metre of span) and its moment about
+    /// the plate's centre (N·m/m) on the plate called `name` at the current time, or None
+    /// when the scene has no such plate. Collective on several ranks.
+    pub fn plate_force(&self, name: &str) -> Option<([f64; 3], f64)> {
+        dispatch!(self, s => s.plate_index(name).map(|k| {
+            let l = s.plate_force(k);
+            ([l[0], l[1], 0.0], l[2])
+        }))
+    }
     /// Whether an instability stopped the simulation.
     pub fn has_failed(&self) -> bool {
         dispatch!(self, s => s.failure().is_some())

@@ -17,7 +17,9 @@ use crate::neighbors::Vect;
 use crate::scene::{GhostPressure, Scene, WallCondition};
 
 mod periodic;
+pub mod plates;
 pub use periodic::{Particles, Periodic};
+pub use plates::Plates;
 
 /// One plane wall of the tank.
 #[derive(Debug, Clone, Copy)]
@@ -66,6 +68,8 @@ pub struct Walls<const D: usize> {
     pub piston_u: f64,
     /// The periodic axes.
     pub periodic: Periodic<D>,
+    /// The plates in the flow (`plates`).
+    pub plates: Plates<D>,
 }
 
 impl<const D: usize> Walls<D> {
@@ -111,6 +115,7 @@ impl<const D: usize> Walls<D> {
             piston,
             piston_u: 0.0,
             periodic: Periodic::from_scene(scene),
+            plates: Plates::from_scene(scene, support),
         }
     }
 
@@ -219,12 +224,36 @@ impl<const D: usize> Walls<D> {
                 f(2.0 * wall.pos - x[0]);
             }
         }
+        if !self.plates.is_empty() {
+            self.plates.mirrored_x(x, f);
+        }
     }
 
-    /// Number of ghosts of a particle at x: 2^n - 1 for n walls within one support.
+    /// Number of ghosts of a particle at x: 2^n - 1 for n walls within one support, plus
+    /// its plate ghosts.
     #[inline]
     pub fn ghost_count(&self, x: &Vect<D>) -> usize {
-        (1usize << self.near(x).1) - 1
+        let walls = (1usize << self.near(x).1) - 1;
+        if self.plates.is_empty() {
+            walls
+        } else {
+            walls + self.plates.ghost_count(x)
+        }
+    }
+
+    /// A ghost at gx of a source at x (pressure p, density rho): its pressure and density
+    /// as the scene's ghost pressure and diffusion form ask.
+    #[inline(always)]
+    fn ghost_state(&self, x: &Vect<D>, gx: &Vect<D>, p: f64, rho: f64) -> (f64, f64) {
+        let pg = match self.ghost_pressure {
+            GhostPressure::Mirror => p,
+            GhostPressure::Hydrostatic => p + rho * self.gravity.dot(&(gx - x)),
+        };
+        let rg = match &self.hydrostatic_density {
+            Some(k) => rho + k.dot(&(gx - x)),
+            None => rho,
+        };
+        (pg, rg)
     }
 
     /// Emits the ghosts of particle (x, v, rho, id) as (source, ghost id), in a fixed order.
@@ -260,7 +289,7 @@ impl<const D: usize> Walls<D> {
         mut emit: impl FnMut(Source<D>, u64),
     ) {
         let (near, n) = self.near(x);
-        if n == 0 {
+        if n == 0 && self.plates.is_empty() {
             return;
         }
         let vol = mass / rho;
@@ -285,23 +314,33 @@ impl<const D: usize> Walls<D> {
                     mask |= 1 << w;
                 }
             }
-            let pg = match self.ghost_pressure {
-                GhostPressure::Mirror => p,
-                GhostPressure::Hydrostatic => p + rho * self.gravity.dot(&(gx - x)),
-            };
+            let (pg, rg) = self.ghost_state(x, &gx, p, rho);
             emit(
                 Source {
                     x: gx,
                     v: gv,
                     vol,
                     p: pg,
-                    rho: match &self.hydrostatic_density {
-                        Some(k) => rho + k.dot(&(gx - x)),
-                        None => rho,
-                    },
+                    rho: rg,
                     vv: gvv,
                 },
                 id | mask,
+            );
+        }
+        if !self.plates.is_empty() {
+            let src = Source {
+                x: *x,
+                v: *v,
+                vol,
+                p,
+                rho,
+                vv: *v,
+            };
+            self.plates.ghosts_of(
+                &src,
+                id,
+                |g| (g.p, g.rho) = self.ghost_state(x, &g.x, p, rho),
+                emit,
             );
         }
     }

@@ -17,11 +17,13 @@
 mod checkpoint;
 mod ffi;
 mod host_fields;
+mod plates;
 mod warnings;
 mod wavemaker;
 
 pub use checkpoint::{houle_load, houle_load_mpi, houle_save};
 pub use host_fields::houle_set_velocities;
+pub use plates::houle_plate_force;
 pub use warnings::{houle_warning_count, houle_warning_message};
 pub use wavemaker::{houle_get_wavemaker, houle_reflection, houle_set_wavemaker};
 

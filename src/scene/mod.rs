@@ -8,11 +8,13 @@ use serde::{Deserialize, Serialize};
 use std::path::Path;
 
 mod diffusion;
+mod plates;
 mod probes;
 mod tank;
 mod viscosity;
 mod wave_channel;
 pub use diffusion::DensityDiffusion;
+pub use plates::PlateSpec;
 pub use probes::{GaugeX, MAX_GAUGES, ProbeColumn, ProbeKind, ProbeSpec};
 pub use tank::{Axis, Tank, WallCondition, WallConditions, WallName};
 pub use viscosity::Viscosity;
@@ -36,6 +38,9 @@ pub struct Scene {
     pub fluid_box: Vec<FluidBox>,
     #[serde(default)]
     pub probe: Vec<ProbeSpec>,
+    /// Rigid plates in the flow (`[[plate]]`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub plate: Vec<PlateSpec>,
     #[serde(default)]
     pub output: Output,
     #[serde(default)]
@@ -407,6 +412,7 @@ impl Scene {
         check_positive("numerics.density_drift_limit", n.density_drift_limit)?;
         self.validate_tank()?;
         self.validate_boxes()?;
+        self.validate_plates()?;
         self.validate_probes()?;
         if let Some(w) = &self.wavemaker {
             w.validate()?;

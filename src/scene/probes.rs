@@ -20,6 +20,10 @@ pub enum ProbeKind {
     Velocity,
     /// The piston's displacement from its rest position (m).
     Wavemaker,
+    /// The pressure force on the plate `plate` (N per metre of span in 2D): columns
+    /// `name_x`, `name_y`, and `name_moment`, its moment about the plate's centre
+    /// (N·m/m, counter-clockwise positive).
+    Force,
 }
 
 /// Most gauges in one array (`x = { start, spacing, count }`).
@@ -51,8 +55,11 @@ pub struct ProbeColumn {
     /// `dim` coordinates: the point (pressure, velocity) or, for an elevation, the
     /// horizontal coordinates with the vertical one 0; zeros for the front.
     pub point: Vec<f64>,
-    /// The velocity component (0: u, 1: v, 2: w); 0 for the other kinds.
+    /// The velocity component (0: u, 1: v, 2: w), the force component (0: x, 1: y,
+    /// 2: the moment); 0 for the other kinds.
     pub component: usize,
+    /// A force probe's plate (index in `Scene::plate`).
+    pub plate: Option<usize>,
 }
 
 /// A numerical probe sampled every `output.probe_interval`.
@@ -68,6 +75,9 @@ pub struct ProbeSpec {
     /// give `position` = [x, y].
     #[serde(default)]
     pub x: Option<GaugeX>,
+    /// For `force`: the plate's name.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub plate: Option<String>,
 }
 
 fn check_gauges(k: usize, x: GaugeX) -> Result<()> {
@@ -109,7 +119,38 @@ impl Scene {
                 return err(format!("probe[{k}].name = {:?}: already used", p.name));
             }
             names.push(&p.name);
+            if p.kind != ProbeKind::Force && p.plate.is_some() {
+                return err(format!(
+                    "probe[{k}] ({}).plate: only kind = \"force\" takes a plate",
+                    p.name
+                ));
+            }
             match p.kind {
+                ProbeKind::Force => {
+                    let Some(plate) = &p.plate else {
+                        return err(format!(
+                            "probe[{k}] ({}): kind = \"force\" needs plate = \"<name of a \
+                             [[plate]]>\"",
+                            p.name
+                        ));
+                    };
+                    if !self.plate.iter().any(|q| &q.name == plate) {
+                        return err(format!(
+                            "probe[{k}].plate = {plate:?}: no [[plate]] has this name (the \
+                             scene's plates: {:?})",
+                            self.plate
+                                .iter()
+                                .map(|q| q.name.as_str())
+                                .collect::<Vec<_>>()
+                        ));
+                    }
+                    if p.position.is_some() || p.x.is_some() {
+                        return err(format!(
+                            "probe[{k}] ({}): kind = \"force\" takes no position or x",
+                            p.name
+                        ));
+                    }
+                }
                 ProbeKind::Pressure => {
                     let Some(pos) = &p.position else {
                         return err(format!(
@@ -191,7 +232,8 @@ impl Scene {
             if c.name == "time" || columns[..i].iter().any(|o| o.name == c.name) {
                 return err(format!(
                     "probe column {:?} appears twice (a probe's name, a gauge of an array \
-                     `name_i`, or a velocity component `name_u`, `name_v`, `name_w`)",
+                     `name_i`, a velocity component `name_u`, `name_v`, `name_w`, or a \
+                     force's `name_x`, `name_y`, `name_moment`)",
                     c.name
                 ));
             }
@@ -260,7 +302,22 @@ impl Scene {
                 kind: p.kind,
                 point,
                 component,
+                plate: None,
             };
+            if p.kind == ProbeKind::Force {
+                let k = self
+                    .plate
+                    .iter()
+                    .position(|q| Some(&q.name) == p.plate.as_ref());
+                let centre = k.map_or(vec![0.0; d], |k| self.plate[k].centre());
+                for (c, suffix) in ["x", "y", "moment"].iter().enumerate() {
+                    out.push(ProbeColumn {
+                        plate: k,
+                        ..column(format!("{}_{suffix}", p.name), centre.clone(), c)
+                    });
+                }
+                continue;
+            }
             match (p.kind, &p.x, &p.position) {
                 (ProbeKind::Velocity, _, Some(pos)) => {
                     for (c, suffix) in ["u", "v", "w"].iter().enumerate().take(d) {

@@ -76,6 +76,15 @@ impl<const D: usize> Solver<D> {
             rho: crate::limits::try_vec(total, "the particle densities")?,
         };
         let mut ids = crate::limits::try_vec(total, "the particle ids")?;
+        // a lattice point closer than dx/2 to a plate (inside it, or on a face not on the
+        // lattice's lines) is not filled: a fluid box may span the plates
+        let boxes = crate::boundary::Plates::<D>::from_scene(scene, 0.0).boxes;
+        let gap = 0.5 * dx * (1.0 - 1e-9);
+        let inside_plate = |p: &Vect<D>| {
+            boxes
+                .iter()
+                .any(|b| (0..D).all(|k| p[k] > b.min[k] - gap && p[k] < b.max[k] + gap))
+        };
         for fb in &scene.fluid_box {
             let mut counts = [0usize; D];
             for (k, c) in counts.iter_mut().enumerate() {
@@ -102,6 +111,9 @@ impl<const D: usize> Solver<D> {
                     let ik = rem % counts[k];
                     rem /= counts[k];
                     p[k] = fb.min[k] + (ik as f64 + 0.5) * dx;
+                }
+                if inside_plate(&p) {
+                    continue;
                 }
                 let rho = if scene.fluid.hydrostatic_init && gnorm > 0.0 {
                     eos.density(eos.p_b + rho0 * gnorm * (top - up.dot(&p)))
@@ -155,6 +167,7 @@ impl<const D: usize> Solver<D> {
             delta,
             hydrostatic: Vect::<D>::from_column_slice(&scene.hydrostatic_density_gradient()),
             shifting: num.shifting.map_or(0.0, |s| s.coefficient),
+            plates: !scene.plate.is_empty(),
             eos,
             gravity,
         };

@@ -61,7 +61,8 @@ pub struct Stats {
     pub pair_interactions: u64,
     /// Ghost particles at the last evaluation.
     pub ghosts: u64,
-    /// Particles reflected back inside a slip wall at the end of a step (see `Walls::reflect`).
+    /// Particles reflected back inside a slip wall or out of a plate at the end of a step
+    /// (see `Walls::reflect`, `Plates::push_out`).
     pub wall_reflections: u64,
 }
 
@@ -563,6 +564,18 @@ impl<const D: usize> Solver<D> {
             let n = (self.w.x.par_iter_mut(), self.w.v.par_iter_mut())
                 .into_par_iter()
                 .map(|(x, v)| walls.reflect(x, v) as u64)
+                .sum::<u64>();
+            self.stats.wall_reflections += n;
+        }
+        if !self.walls.plates.is_empty() {
+            let plates = &self.walls.plates;
+            let n = (
+                self.w.x.par_iter_mut(),
+                self.w.v.par_iter_mut(),
+                self.s.x.par_iter(),
+            )
+                .into_par_iter()
+                .map(|(x, v, x_old)| plates.push_out(x, v, x_old) as u64)
                 .sum::<u64>();
             self.stats.wall_reflections += n;
         }

@@ -85,6 +85,11 @@ pub unsafe fn run<T: Terms>(
         masks: std::array::from_fn(|k| {
             _mm256_cmp_pd::<_CMP_LT_OQ>(lane_idx, _mm256_set1_pd(k as f64))
         }),
+        lane_masks: std::array::from_fn(|m| {
+            let lane = |l: usize| if m & (1 << l) != 0 { -1i64 } else { 0 };
+            _mm256_castsi256_pd(_mm256_set_epi64x(lane(3), lane(2), lane(1), lane(0)))
+        }),
+        nb,
         _terms: std::marker::PhantomData,
     };
     drive(&mut k, &nb.grid, nb.nf as u32, x0, x1)
@@ -122,6 +127,9 @@ struct Avx<'a, T: Terms> {
     vnf: __m128i,
     /// masks[k]: the first k lanes valid (k = 1..3 for a range's last, partial group)
     masks: [__m256d; LANES + 1],
+    /// lane_masks[m]: the lanes of the 4-bit mask m (plates only)
+    lane_masks: [__m256d; 16],
+    nb: &'a Neighborhood<2>,
     _terms: std::marker::PhantomData<T>,
 }
 
@@ -166,11 +174,26 @@ impl<T: Terms> Avx<'_, T> {
             } else {
                 _mm256_and_pd(inside, valid)
             };
-            let m = _mm256_movemask_pd(inside);
+            let mut m = _mm256_movemask_pd(inside);
             if m == 0 {
                 // all four outside the support: nothing to add anywhere (the same
                 // groups are skipped in every decomposition, so sums stay identical)
                 return 0;
+            }
+            let mut inside = inside;
+            if T::PLATES {
+                // pairs cut by a plate drop out (their lanes then give exact zeros)
+                let mut seen = 0;
+                for l in 0..LANES {
+                    if m & (1 << l) != 0 && self.nb.visible(p.i, j + l) {
+                        seen |= 1 << l;
+                    }
+                }
+                if seen == 0 {
+                    return 0;
+                }
+                m = seen;
+                inside = self.lane_masks[m as usize];
             }
             // lanes outside read entry 0 (their value is masked below); inside, r2 < s2
             // keeps the index within the table (TABLE_INTERVALS + 1 entries)

@@ -48,6 +48,8 @@ pub struct PairParams<const D: usize> {
     pub hydrostatic: Vect<D>,
     /// particle shifting coefficient A (0: off); the loop then also computes ∇C
     pub shifting: f64,
+    /// whether the scene has plates (the loop then applies their visibility test)
+    pub plates: bool,
     pub eos: Tait,
     pub gravity: Vect<D>,
 }
@@ -113,9 +115,25 @@ pub fn select<const D: usize>(pp: &PairParams<D>) -> ForceFn<D> {
         pp: &PairParams<D>,
     ) -> ForceFn<D> {
         if pp.shifting > 0.0 {
-            vector::<D, pair::With<A, L, F, true, H>>()
+            plates::<D, A, L, F, true, H>(pp)
         } else {
-            vector::<D, pair::With<A, L, F, false, H>>()
+            plates::<D, A, L, F, false, H>(pp)
+        }
+    }
+    fn plates<
+        const D: usize,
+        const A: bool,
+        const L: bool,
+        const F: bool,
+        const S: bool,
+        const H: bool,
+    >(
+        pp: &PairParams<D>,
+    ) -> ForceFn<D> {
+        if pp.plates {
+            vector::<D, pair::With<A, L, F, S, H, true>>()
+        } else {
+            vector::<D, pair::With<A, L, F, S, H, false>>()
         }
     }
     fn vector<const D: usize, T: Terms>() -> ForceFn<D> {

@@ -3,7 +3,7 @@
 //! loop writes (`Derivs`).
 
 use super::LANES;
-use crate::boundary::{Source, Walls};
+use crate::boundary::{Plates, Source, Walls};
 use crate::eos::Tait;
 use crate::neighbors::{Grid, Vect};
 use crate::parallel::Halo;
@@ -35,6 +35,10 @@ pub struct Neighborhood<const D: usize> {
     /// with particle shifting, the concentration gradient (D + 1..2D + 1), of slot s at
     /// `out[c * stride + s]` (accumulators during the loop)
     pub(super) out: Vec<f64>,
+    /// The plates (empty without any) and, with plates, each slot's visibility tag
+    /// (`boundary::plates`; padding slots 0).
+    pub(super) plates: Plates<D>,
+    pub(super) tags: Vec<u32>,
 }
 
 /// The derivatives of the last force evaluation, by owned particle.
@@ -94,6 +98,33 @@ impl<const D: usize> Neighborhood<D> {
             nf: 0,
             slot_of: Vec::new(),
             out: Vec::new(),
+            plates: Plates::default(),
+            tags: Vec::new(),
+        }
+    }
+
+    /// The plates this neighbourhood was built with, and the slots' visibility tags
+    /// (empty without plates).
+    pub fn plates(&self) -> (&Plates<D>, &[u32]) {
+        (&self.plates, &self.tags)
+    }
+
+    /// Whether slots a and b interact (always, without plates).
+    #[inline(always)]
+    pub fn visible(&self, a: usize, b: usize) -> bool {
+        if self.tags.is_empty() {
+            return true;
+        }
+        let (ta, tb) = (self.tags[a], self.tags[b]);
+        match (ta, tb) {
+            (0, 0) => true,
+            // a plate's ghost is seen only through its face, from within one support of
+            // the plate
+            (0, t) | (t, 0) => t < 2,
+            _ => {
+                let x = |s: usize| Vect::<D>::from_fn(|k, _| self.data[k * self.stride + s]);
+                self.plates.visible(&x(a), ta, &x(b), tb)
+            }
         }
     }
 
@@ -306,6 +337,21 @@ impl<const D: usize> Neighborhood<D> {
         let dp = SyncPtr(self.data.as_mut_ptr());
         let so = SyncPtr(self.slot_of.as_mut_ptr());
         let (with_rho, with_vv, vv_base) = (self.with_rho, self.with_vv, self.vv_base);
+        if walls.plates.is_empty() {
+            self.tags.clear();
+        } else {
+            if self.plates.boxes != walls.plates.boxes
+                || self.plates.support != walls.plates.support
+            {
+                self.plates = walls.plates.clone();
+            }
+            reserve_with_headroom(&mut self.tags, stride);
+            self.tags.clear();
+            self.tags.resize(stride, 0);
+        }
+        let tp = SyncPtr(self.tags.as_mut_ptr());
+        let with_tags = !self.tags.is_empty();
+        let plates = &walls.plates;
         (0..n.div_ceil(PACK)).into_par_iter().for_each(|b| {
             let first = b * PACK;
             for (s, &k) in order[first..((b + 1) * PACK).min(n)].iter().enumerate() {
@@ -323,6 +369,17 @@ impl<const D: usize> Neighborhood<D> {
                     let g = &ghosts[k - nf - nh];
                     (g.x, g.v, g.vol, g.p, g.rho, g.vv)
                 };
+                if with_tags {
+                    let gid = if k < nf {
+                        id[k]
+                    } else if k < nf + nh {
+                        halo.id[k - nf]
+                    } else {
+                        ghost_id[k - nf - nh]
+                    };
+                    // SAFETY: slot s < stride = tags.len(), written by this block only.
+                    unsafe { tp.write(s, plates.tag(&xs, gid)) };
+                }
                 // SAFETY: slot s < n < stride, components < ncomp: inside `data`; each slot
                 // is written by one block only.
                 unsafe {

@@ -26,6 +26,9 @@ pub trait Terms: Send + Sync + 'static {
     /// The concentration gradient of particle shifting (Lind et al. 2012): the loop
     /// also sums Σ_j V_j ∇W_ij (`lind2012_shifting`).
     const SHIFTING: bool;
+    /// Plates in the flow: pairs whose two slots are near a plate pass the visibility
+    /// test (`boundary::plates`).
+    const PLATES: bool = false;
     /// Whether the loop reads the neighbours' densities.
     const RHO: bool = Self::ARTIFICIAL || Self::DIFFUSION;
 }
@@ -37,16 +40,18 @@ pub struct With<
     const DIFFUSION: bool,
     const SHIFTING: bool = false,
     const HYDROSTATIC: bool = false,
+    const PLATES: bool = false,
 >;
 
-impl<const A: bool, const L: bool, const F: bool, const S: bool, const H: bool> Terms
-    for With<A, L, F, S, H>
+impl<const A: bool, const L: bool, const F: bool, const S: bool, const H: bool, const P: bool> Terms
+    for With<A, L, F, S, H, P>
 {
     const ARTIFICIAL: bool = A;
     const LAMINAR: bool = L;
     const DIFFUSION: bool = F;
     const SHIFTING: bool = S;
     const HYDROSTATIC: bool = F && H;
+    const PLATES: bool = P;
 }
 
 /// Every term's constants in lane form, made once per loop.

@@ -143,6 +143,9 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
             let mut inside = [false; LANES];
             for l in 0..LANES {
                 inside[l] = j + l < b && r2[l] < s2;
+                if T::PLATES && inside[l] {
+                    inside[l] = nb.visible(p.i, j + l);
+                }
             }
             if !inside.iter().any(|&t| t) {
                 j += LANES;

@@ -19,6 +19,12 @@ fn rng(seed: &mut u64) -> f64 {
 /// densities, with every combination of the artificial viscosity, the laminar viscosity,
 /// the density diffusion and the shifting's concentration gradient.
 fn check<const D: usize>(seed0: u64) {
+    check_with::<D>(seed0, false)
+}
+
+/// `check`, or with `plate` a thin plate across the middle of the tank (2D: pairs cut by
+/// it drop out; the brute force asks `Neighborhood::visible` of every pair).
+fn check_with<const D: usize>(seed0: u64, plate: bool) {
     let walls = if D == 2 {
         r#"["left", "right", "bottom", "top"]"#
     } else {
@@ -30,7 +36,7 @@ fn check<const D: usize>(seed0: u64) {
          [numerics]\ndx = 0.02\nviscosity = {{ artificial = 0.05 }}\n\
          density_diffusion = {{ delta = 0.1 }}\n[tank]\nmin = {:?}\nmax = {:?}\n\
          walls = {walls}\nwall_condition = {{ bottom = \"no_slip\", top = \"no_slip\" }}\n\
-         wall_velocity = {{ top = {:?} }}\n[[fluid_box]]\nmin = {:?}\nmax = {:?}\n",
+         wall_velocity = {{ top = {:?} }}\n[[fluid_box]]\nmin = {:?}\nmax = {:?}\n{}",
         {
             let mut g = vec(0.0);
             g[D - 1] = -9.81;
@@ -44,7 +50,12 @@ fn check<const D: usize>(seed0: u64) {
             u
         },
         vec(0.0),
-        vec(0.3)
+        vec(0.3),
+        if plate {
+            "[[plate]]\nname = \"p\"\nmin = [0.08, 0.14]\nmax = [0.2, 0.16]\n"
+        } else {
+            ""
+        }
     );
     let scene = Scene::from_toml_str(&text).unwrap();
     let scene_h = Scene::from_toml_str(&text.replace(
@@ -77,6 +88,14 @@ fn check<const D: usize>(seed0: u64) {
             let ik = rem % n_side;
             rem /= n_side;
             p[k] = (ik as f64 + 0.5 + 0.3 * (rng(&mut seed) - 0.5)) * dx;
+        }
+        if plate
+            && p[0] > 0.08 - 0.3 * dx
+            && p[0] < 0.2 + 0.3 * dx
+            && p[1] > 0.14 - 0.3 * dx
+            && p[1] < 0.16 + 0.3 * dx
+        {
+            continue;
         }
         x.push(p);
         v.push(Vect::<D>::from_fn(|_, _| rng(&mut seed) - 0.5));
@@ -111,6 +130,7 @@ fn check<const D: usize>(seed0: u64) {
             delta: if diff { 0.1 } else { 0.0 },
             hydrostatic: if hydro { kg } else { Vect::<D>::zeros() },
             shifting: if shift { 2.0 } else { 0.0 },
+            plates: plate,
             eos,
             gravity: Vect::<D>::from_fn(|k, _| if k == D - 1 { -9.81 } else { 0.0 }),
         };
@@ -138,7 +158,7 @@ fn check<const D: usize>(seed0: u64) {
                 let src = nb.source(s);
                 let r = x[i] - src.x;
                 let r2 = r.norm_squared();
-                if r2 >= pp.s2 {
+                if r2 >= pp.s2 || !nb.visible(nb.slot_of[i] as usize, s) {
                     continue;
                 }
                 pairs += 1;
@@ -176,7 +196,10 @@ fn check<const D: usize>(seed0: u64) {
             want.push((a + pp.gravity, d, gc));
             scale.push((a_abs + 9.81, d_abs + 1e-300, gc_abs + 1e-300));
         }
-        let mut variants: Vec<ForceFn<D>> = vec![if hydro {
+        let mut variants: Vec<ForceFn<D>> = vec![if plate {
+            // the portable loop with every term, and the scene's choice below
+            forces::<D, pair::With<true, true, true, true, true, true>, false>
+        } else if hydro {
             match (visc, lam, shift) {
                 (false, false, false) => {
                     forces::<D, pair::With<false, false, true, false, true>, false>
@@ -224,7 +247,10 @@ fn check<const D: usize>(seed0: u64) {
                 (true, true, true) => forces::<D, pair::With<true, true, true>, false>,
             }
         }];
-        if simd_available() {
+        if plate && !(visc && lam && diff && shift && hydro) {
+            variants.clear();
+        }
+        if simd_available() || plate {
             variants.push(select::<D>(&pp));
         }
         for (vi, force) in variants.into_iter().enumerate() {
@@ -265,6 +291,11 @@ fn check<const D: usize>(seed0: u64) {
 #[test]
 fn symmetric_loop_equals_brute_force_2d() {
     check::<2>(0x2545_F491_4F6C_DD1D);
+}
+
+#[test]
+fn symmetric_loop_equals_brute_force_with_a_plate() {
+    check_with::<2>(0x1234_5678_9ABC_DEF1, true);
 }
 
 #[test]

@@ -16,7 +16,7 @@ program test_api
     character(len=4096) :: scene_path
     character(len=:), allocatable :: name
     character(len=1), parameter :: nl = new_line('a')
-    real(c_double) :: t, dt, dt2, t_end, value, p1, front, short(2), x_lo, x_hi
+    real(c_double) :: t, dt, dt2, t_end, value, p1, front, short(2), x_lo, x_hi, pforce(3)
     real(c_double), allocatable :: xy(:), xy2(:, :), uv(:), uv2(:, :), rho(:), p(:), values(:)
     integer(c_int32_t) :: dim, np, i_p1, i_front, i_eta, idx
     integer(c_int64_t) :: n, steps, i, short_ids(3)
@@ -294,6 +294,8 @@ program test_api
         'houle_get_wavemaker after a host step')
     call houle_reflection(small, 'R', value, x_lo, x_hi, status=st)
     call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'no analysis "R"', 'houle_reflection, no analysis')
+    call houle_plate_force(small, 'plate', pforce, value, status=st)
+    call expect(st, HOULE_ERR_NOT_FOUND, 'no plate named', 'houle_plate_force, no plate')
 
     call houle_destroy(small)
     call houle_destroy(sim)

@@ -1,0 +1,64 @@
+//! The plates as a host sees them: houle_plate_force.
+
+use super::ffi::{Failure, arg_str, boundary};
+use super::{houle_sim, houle_status, sim_ref};
+use std::ffi::c_char;
+
+/// Writes the pressure force on the plate called `name` (`[[plate]]`) at the current time
+/// to `force[0..3]` (N per metre of span in 2D: x, y, and a zero third component) and its
+/// moment about the plate's centre to `*moment` (N·m/m, counter-clockwise positive): the
+/// faces' pressures, read just outside each face, integrated over the faces (the `force`
+/// probe's columns). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (not
+/// UTF-8), HOULE_ERR_NOT_FOUND (the message lists the scene's plates), HOULE_ERR_PANIC;
+/// the outputs are then untouched. Collective on an MPI simulation (the same name on every
+/// rank): every rank gets the same values, bitwise, whatever the decomposition.
+///
+/// # Safety
+/// `sim` is NULL or a live handle; `name` is NULL or NUL-terminated; `force` is NULL or
+/// points to 3 writable doubles; `moment` is NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn houle_plate_force(
+    sim: *const houle_sim,
+    name: *const c_char,
+    force: *mut f64,
+    moment: *mut f64,
+) -> houle_status {
+    boundary("houle_plate_force", || {
+        // SAFETY: the caller's contract.
+        let h = unsafe { sim_ref(sim) }?;
+        // SAFETY: the caller's contract.
+        let name = unsafe { arg_str(name, "name") }?;
+        if force.is_null() || moment.is_null() {
+            return Err(Failure::new(
+                houle_status::HOULE_ERR_NULL_ARGUMENT,
+                "force or moment is NULL",
+            ));
+        }
+        if !force.is_aligned() || !moment.is_aligned() {
+            return Err(Failure::new(
+                houle_status::HOULE_ERR_INVALID_ARGUMENT,
+                "force or moment is not aligned for a double",
+            ));
+        }
+        let Some((f, m)) = h.sim.plate_force(name) else {
+            let known = h.sim.plate_names();
+            return Err(Failure::new(
+                houle_status::HOULE_ERR_NOT_FOUND,
+                if known.is_empty() {
+                    format!("no plate named `{name}`: the scene has no [[plate]]")
+                } else {
+                    format!(
+                        "no plate named `{name}`; the scene's plates are: {}",
+                        known.join(", ")
+                    )
+                },
+            ));
+        };
+        // SAFETY: checked non-NULL and aligned; the caller's contract gives 3 doubles.
+        unsafe {
+            std::slice::from_raw_parts_mut(force, 3).copy_from_slice(&f);
+            moment.write(m);
+        }
+        Ok(())
+    })
+}

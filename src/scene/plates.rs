@@ -1,0 +1,147 @@
+//! The plates' keys (`[[plate]]`): rigid, axis-aligned rectangles in the flow (the seed's
+//! submerged plate), and their validation.
+
+use super::{Scene, check_vec, err};
+use crate::error::Result;
+use serde::{Deserialize, Serialize};
+
+/// A rigid obstacle: the rectangle `min`..`max` (2D), named for its force probe and
+/// `houle_plate_force`.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct PlateSpec {
+    pub name: String,
+    pub min: Vec<f64>,
+    pub max: Vec<f64>,
+    /// The condition on its faces: "slip" (the only one so far; "no_slip" needs the
+    /// immersed boundary).
+    #[serde(default = "default_wall")]
+    pub wall: String,
+}
+
+fn default_wall() -> String {
+    "slip".into()
+}
+
+impl PlateSpec {
+    /// The plate's centre.
+    pub fn centre(&self) -> Vec<f64> {
+        self.min
+            .iter()
+            .zip(&self.max)
+            .map(|(a, b)| 0.5 * (a + b))
+            .collect()
+    }
+}
+
+/// Whether the open boxes a and b intersect.
+fn overlap(a: &PlateSpec, b: &PlateSpec) -> bool {
+    (0..a.min.len()).all(|k| a.min[k] < b.max[k] && b.min[k] < a.max[k])
+}
+
+impl Scene {
+    /// The plates: 2D, inside the tank, at least dx thick, not overlapping, within the
+    /// water's reach, with a known wall kind and a unique name.
+    pub(super) fn validate_plates(&self) -> Result<()> {
+        if self.plate.is_empty() {
+            return Ok(());
+        }
+        let (d, t, dx) = (self.dim, &self.tank, self.numerics.dx);
+        if d != 2 {
+            return err(format!(
+                "plate[0] ({}): plates are 2D for now (dim = {d})",
+                self.plate[0].name
+            ));
+        }
+        if !t.periodic.is_empty() {
+            return err(format!(
+                "plate[0] ({}): plates cannot be combined with tank.periodic yet",
+                self.plate[0].name
+            ));
+        }
+        let tol = 1e-9
+            * (1.0
+                + t.max
+                    .iter()
+                    .chain(&t.min)
+                    .fold(0.0f64, |a, b| a.max(b.abs())));
+        // the water's reach: the highest fluid top plus the tallest fluid box (a column
+        // collapsing, or a wave of the paddle's making, does not rise higher)
+        let up = d - 1;
+        let top = self
+            .fluid_box
+            .iter()
+            .map(|b| b.max[up])
+            .fold(f64::NEG_INFINITY, f64::max);
+        let tallest = self
+            .fluid_box
+            .iter()
+            .map(|b| b.max[up] - b.min[up])
+            .fold(0.0, f64::max);
+        let reach = top + tallest;
+        for (k, p) in self.plate.iter().enumerate() {
+            let name_ok = !p.name.is_empty()
+                && p.name
+                    .chars()
+                    .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+            if !name_ok {
+                return err(format!(
+                    "plate[{k}].name = {:?}: must be non-empty, of letters, digits, '_' or '-'",
+                    p.name
+                ));
+            }
+            if self.plate[..k].iter().any(|q| q.name == p.name) {
+                return err(format!("plate[{k}].name = {:?}: already used", p.name));
+            }
+            match p.wall.as_str() {
+                "slip" => {}
+                "no_slip" => {
+                    return err(format!(
+                        "plate[{k}].wall = \"no_slip\" ({}): no-slip plates need the immersed \
+                         boundary, not built yet; use \"slip\"",
+                        p.name
+                    ));
+                }
+                w => {
+                    return err(format!(
+                        "plate[{k}].wall = {w:?} ({}): must be \"slip\"",
+                        p.name
+                    ));
+                }
+            }
+            check_vec(&format!("plate[{k}].min"), &p.min, d)?;
+            check_vec(&format!("plate[{k}].max"), &p.max, d)?;
+            for a in 0..d {
+                let thick = p.max[a] - p.min[a];
+                if thick / dx < 1.0 - 1e-9 {
+                    return err(format!(
+                        "plate[{k}] ({}): extent {thick} along axis {a} (plate[{k}].min[{a}] = \
+                         {}, plate[{k}].max[{a}] = {}) is smaller than numerics.dx = {dx}: a \
+                         plate is at least one particle spacing thick",
+                        p.name, p.min[a], p.max[a]
+                    ));
+                }
+                if p.min[a] < t.min[a] - tol || p.max[a] > t.max[a] + tol {
+                    return err(format!(
+                        "plate[{k}] ({}) = {:?}..{:?}: outside the tank {:?}..{:?} (axis {a})",
+                        p.name, p.min, p.max, t.min, t.max
+                    ));
+                }
+            }
+            if p.min[up] > reach {
+                return err(format!(
+                    "plate[{k}] ({}): plate[{k}].min[{up}] = {} is above the water's reach, {reach} \
+                     (the top of the fluid boxes, {top}, plus the tallest box's height)",
+                    p.name, p.min[up]
+                ));
+            }
+            if let Some(j) = self.plate[..k].iter().position(|q| overlap(p, q)) {
+                return err(format!(
+                    "plate[{k}] ({}) = {:?}..{:?} overlaps plate[{j}] ({}) = {:?}..{:?}",
+                    p.name, p.min, p.max, self.plate[j].name, self.plate[j].min, self.plate[j].max
+                ));
+            }
+        }
+        Ok(())
+    }
+}
