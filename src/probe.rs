@@ -8,15 +8,15 @@ use crate::kernel::Kernel;
 use crate::neighbors::Vect;
 use crate::terms::Neighborhood;
 
-/// Whether a probe at `point` sees slot s (always, away from plates).
-fn sees<const D: usize>(nb: &Neighborhood<D>, point: &Vect<D>) -> impl Fn(usize, &Vect<D>) -> bool {
+/// The weight with which a probe at `point` sees slot s (1 away from plates).
+fn sees<const D: usize>(nb: &Neighborhood<D>, point: &Vect<D>) -> impl Fn(usize, &Vect<D>) -> f64 {
     let (plates, tags) = nb.plates();
     let near = !tags.is_empty() && plates.tag(point, 0) != 0;
     // far from every plate a point sees everything but the plates' ghosts
     move |s, x| match (near, tags.get(s).copied().unwrap_or(0)) {
-        (_, 0) => true,
-        (false, t) => t < 2,
-        (true, t) => plates.visible(point, 1, x, t),
+        (_, 0) => 1.0,
+        (false, t) => (t < 2) as u32 as f64,
+        (true, t) => plates.weight(point, 1, x, t),
     }
 }
 
@@ -30,8 +30,8 @@ fn sums<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &Vect<D>) 
         for slot in a..b {
             let src = nb.source(slot);
             let r2 = (point - src.x).norm_squared();
-            if r2 < s2 && sees(slot, &src.x) {
-                let w = kernel.w(r2.sqrt());
+            if r2 < s2 {
+                let w = kernel.w(r2.sqrt()) * sees(slot, &src.x);
                 sw += w * src.vol;
                 swp += w * (src.p * src.vol);
             }
@@ -52,8 +52,8 @@ pub fn velocity<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &V
         for slot in a..b {
             let src = nb.source(slot);
             let r2 = (point - src.x).norm_squared();
-            if r2 < s2 && sees(slot, &src.x) {
-                let w = kernel.w(r2.sqrt()) * src.vol;
+            if r2 < s2 {
+                let w = kernel.w(r2.sqrt()) * src.vol * sees(slot, &src.x);
                 sw += w;
                 swu += src.v * w;
             }

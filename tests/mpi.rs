@@ -556,3 +556,25 @@ position = [0.3, 0.07]
         );
     }
 }
+
+/// The still tank with a plate (tests/data/plate_still_tank.toml): the slab bounds cut the
+/// plate (x = 0.3 .. 0.55; 2 ranks split near x = 0.4, 3 near 0.27 and 0.53) and the
+/// rebalancing moves them; every particle's bits, dt and the probes, the force probe on
+/// the plate included, are the serial run's after every 10th step.
+#[test]
+fn plate_tank_is_bitwise_serial_on_2_and_3_ranks_with_a_slab_cutting_the_plate() {
+    let sc = Path::new(ROOT).join("tests/data/plate_still_tank.toml");
+    let args = [
+        "--end-time",
+        "0.3",
+        "--probe-every",
+        "10",
+        "--rebalance",
+        "13",
+    ];
+    let serial = run(0, 1, &sc, "plate_serial.txt", &args);
+    for ranks in [2, 3] {
+        let m = run(ranks, 1, &sc, &format!("plate_{ranks}.txt"), &args);
+        assert_same(&serial, &m, &format!("plate tank, {ranks} ranks"));
+    }
+}

@@ -76,37 +76,57 @@ impl<const D: usize> PlateBox<D> {
         d2
     }
 
-    /// Whether the segment p→q touches the box (slab test).
+    /// What the segment p→q meets of the box shifted by `off`: nothing, the face it
+    /// enters through, or (p inside) the box itself. Touching counts as nothing.
     #[inline(always)]
-    fn cut_by(&self, p: &Vect<D>, q: &Vect<D>) -> bool {
+    fn sight(&self, p: &Vect<D>, q: &Vect<D>, off: &Vect<D>) -> Sight {
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let mut face = None;
         for k in 0..D {
-            let (lo, hi) = (self.min[k], self.max[k]);
+            let (lo, hi) = (self.min[k] + off[k], self.max[k] + off[k]);
             let d = q[k] - p[k];
             if d == 0.0 {
-                if p[k] < lo || p[k] > hi {
-                    return false;
+                if p[k] <= lo || p[k] >= hi {
+                    return Sight::Clear;
                 }
             } else {
                 let a = (lo - p[k]) / d;
                 let b = (hi - p[k]) / d;
-                t0 = t0.max(a.min(b));
-                t1 = t1.min(a.max(b));
-                if t0 > t1 {
-                    return false;
+                // entering through the min face when moving up the axis
+                let (tn, tf, f) = if a < b {
+                    (a, b, 2 * k)
+                } else {
+                    (b, a, 2 * k + 1)
+                };
+                if tn > t0 {
+                    t0 = tn;
+                    face = Some(f);
+                }
+                t1 = t1.min(tf);
+                if t0 >= t1 {
+                    return Sight::Clear;
                 }
             }
         }
-        true
+        face.map_or(Sight::Inside, Sight::Face)
     }
 }
 
-/// The visibility tests' shift of the plates (`Plates::sight`): 1e-7 support times
-/// fractional parts of the plastic number's powers, so that no two components are in a
-/// rational ratio a lattice could share.
-fn sight_shift<const D: usize>(support: f64) -> [f64; D] {
-    let r = [0.754_877_666_2, 0.569_840_290_9, 0.430_159_709_0];
-    std::array::from_fn(|k| 1e-7 * support * r[k % 3])
+/// What a line of sight meets of a plate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Sight {
+    Clear,
+    /// enters through this face (axis · 2 + max side)
+    Face(usize),
+    /// starts inside
+    Inside,
+}
+
+/// C1 step from 0 at x = −1 to 1 at x = 1, with S(−x) = 1 − S(x).
+#[inline(always)]
+fn smoothstep(x: f64) -> f64 {
+    let x = x.clamp(-1.0, 1.0);
+    0.5 + x * (0.75 - 0.25 * x * x)
 }
 
 /// The scene's plates.
@@ -114,9 +134,10 @@ fn sight_shift<const D: usize>(support: f64) -> [f64; D] {
 pub struct Plates<const D: usize> {
     pub boxes: Vec<PlateBox<D>>,
     pub support: f64,
-    /// The visibility tests see every plate shifted by this (about 1e-7 support, along
-    /// no lattice direction): see `sight`.
-    pub shift: [f64; D],
+    /// Half the width of the band around a line of sight through a plate's corner over
+    /// which what is seen passes smoothly from one side to the other (0.1 dx): see
+    /// `weight`.
+    pub band: f64,
 }
 
 impl<const D: usize> Default for Plates<D> {
@@ -124,13 +145,14 @@ impl<const D: usize> Default for Plates<D> {
         Plates {
             boxes: Vec::new(),
             support: 0.0,
-            shift: [0.0; D],
+            band: 0.0,
         }
     }
 }
 
 impl<const D: usize> Plates<D> {
     pub fn from_scene(scene: &Scene, support: f64) -> Plates<D> {
+        let band = 0.1 * scene.numerics.dx;
         Plates {
             boxes: scene
                 .plate
@@ -141,7 +163,7 @@ impl<const D: usize> Plates<D> {
                 })
                 .collect(),
             support,
-            shift: sight_shift(support),
+            band,
         }
     }
 
@@ -222,69 +244,97 @@ impl<const D: usize> Plates<D> {
         self.boxes.iter().any(|b| b.distance2(x) < s2) as u32
     }
 
-    /// Plate k as the visibility tests see it: shifted by `shift`. On a lattice many
-    /// lines of sight pass exactly through a plate's corners, where a real particle
-    /// beyond and the mirror images of two faces meet; whichever way rounding tipped
-    /// each test, a place would be seen twice or not at all. Shifted by a tiny offset
-    /// along no lattice direction, no line of sight between particles hits a corner, and
-    /// every place behind a plate is seen exactly once (a symbolic perturbation). Ghosts
-    /// stay mirrored about the true faces.
-    #[inline(always)]
-    fn sight(&self, k: usize) -> PlateBox<D> {
+    /// What is seen along p→q of plate k, smoothed across its corners: (weight, what)
+    /// pairs whose weights sum to 1. On a lattice many lines of sight pass through a
+    /// plate's corners, where a real particle beyond and the mirror images of two faces
+    /// meet, and the particles' motion sweeps lines of sight across corners all the time:
+    /// a hard cut would switch neighbours on and off (a force of the order of g on the
+    /// particles at a corner, measured). Within `band` of a corner the outcome is blended
+    /// between the two sides with a C1 step of the corner's distance from the line, in the
+    /// spirit of the "transparency" smoothing of Organ et al. (1996).
+    #[inline]
+    fn seen(&self, k: usize, p: &Vect<D>, q: &Vect<D>) -> [(f64, Sight); 2] {
         let b = &self.boxes[k];
-        PlateBox {
-            min: std::array::from_fn(|o| b.min[o] + self.shift[o]),
-            max: std::array::from_fn(|o| b.max[o] + self.shift[o]),
-        }
-    }
-
-    /// Whether a point at p sees the ghost at g of face `face` (see the module's notes):
-    /// p outside the face's plane, g inside it, and the segment crossing the plane
-    /// within the face.
-    #[inline]
-    fn through_face(&self, face: usize, p: &Vect<D>, g: &Vect<D>) -> bool {
-        let b = self.sight(face / (2 * D));
-        let (a, max_side, c) = b.plane(face % (2 * D));
-        let (dp, dg) = (p[a] - c, g[a] - c);
-        let outside = if max_side {
-            dp > 0.0 && dg < 0.0
-        } else {
-            dp < 0.0 && dg > 0.0
-        };
-        if !outside {
-            return false;
-        }
-        let t = dp / (dp - dg);
-        (0..D).all(|o| {
-            o == a || {
-                let y = p[o] + t * (g[o] - p[o]);
-                y >= b.min[o] && y <= b.max[o]
+        let zero = Vect::<D>::zeros();
+        let d = q - p;
+        let l2 = d.norm_squared();
+        // the corner nearest the line, between p and q (2D: the four corners)
+        let mut near: Option<(f64, Vect<D>)> = None;
+        if D == 2 && l2 > 0.0 {
+            let n = Vect::<D>::from_fn(|k, _| if k == 0 { -d[1] } else { d[0] }) / l2.sqrt();
+            for c in 0..4 {
+                let corner = Vect::<D>::from_fn(|k, _| {
+                    if c & (1 << k) != 0 {
+                        b.max[k]
+                    } else {
+                        b.min[k]
+                    }
+                });
+                let t = (corner - p).dot(&d) / l2;
+                let dist = (corner - p).dot(&n);
+                if t > 0.0
+                    && t < 1.0
+                    && dist.abs() < self.band
+                    && near.is_none_or(|(e, _)| dist.abs() < e.abs())
+                {
+                    near = Some((dist, n));
+                }
             }
-        })
+        }
+        match near {
+            None => [(1.0, b.sight(p, q, &zero)), (0.0, Sight::Clear)],
+            Some((dist, n)) => {
+                // the box moved by ±band across the line puts the corner clearly on
+                // one side or the other
+                let plus = b.sight(p, q, &(n * self.band));
+                let minus = b.sight(p, q, &(n * -self.band));
+                let w = smoothstep(dist / self.band);
+                [(w, plus), (1.0 - w, minus)]
+            }
+        }
     }
 
-    /// Whether the segment p→q passes through a plate other than `except`.
+    /// The weight (0..1) with which a point at p sees what is at q: a real particle
+    /// (`face` None) or a ghost of that face (plate · 2D + face); the product over the
+    /// plates of the weight each lets through.
     #[inline]
-    fn cut(&self, p: &Vect<D>, q: &Vect<D>, except: usize) -> bool {
-        (0..self.boxes.len()).any(|k| k != except && self.sight(k).cut_by(p, q))
+    fn weight_of(&self, p: &Vect<D>, q: &Vect<D>, face: Option<usize>) -> f64 {
+        let mut w = 1.0;
+        for k in 0..self.boxes.len() {
+            let want = match face {
+                Some(f) if f / (2 * D) == k => Sight::Face(f % (2 * D)),
+                _ => Sight::Clear,
+            };
+            let seen = self.seen(k, p, q);
+            let wk: f64 = seen
+                .iter()
+                .filter(|(_, s)| *s == want)
+                .map(|(w, _)| w)
+                .sum();
+            if wk == 0.0 {
+                return 0.0;
+            }
+            w *= wk;
+        }
+        w
     }
 
-    /// Whether the slots at a and b (tags ta, tb, both non-zero) interact.
+    /// The weight (0..1) of the pair of slots at a and b (tags ta, tb, both non-zero):
+    /// 0 when a plate cuts it, or when both are ghosts.
+    #[inline]
+    pub fn weight(&self, a: &Vect<D>, ta: u32, b: &Vect<D>, tb: u32) -> f64 {
+        match (ta >= 2, tb >= 2) {
+            (true, true) => 0.0,
+            (true, false) => self.weight_of(b, a, Some((ta - 2) as usize)),
+            (false, true) => self.weight_of(a, b, Some((tb - 2) as usize)),
+            (false, false) => self.weight_of(a, b, None),
+        }
+    }
+
+    /// Whether the pair of slots at a and b is seen at all (`weight` > 0).
     #[inline]
     pub fn visible(&self, a: &Vect<D>, ta: u32, b: &Vect<D>, tb: u32) -> bool {
-        match (ta >= 2, tb >= 2) {
-            // two ghosts: neither is a fluid particle
-            (true, true) => false,
-            (true, false) => {
-                let f = (ta - 2) as usize;
-                self.through_face(f, b, a) && !self.cut(b, a, f / (2 * D))
-            }
-            (false, true) => {
-                let f = (tb - 2) as usize;
-                self.through_face(f, a, b) && !self.cut(a, b, f / (2 * D))
-            }
-            (false, false) => !self.cut(a, b, usize::MAX),
-        }
+        self.weight(a, ta, b, tb) > 0.0
     }
 
     /// Puts a particle that ended a step inside a plate back out, reflected across the
@@ -327,7 +377,7 @@ mod tests {
                 max: [2.0, 0.1],
             }],
             support: 0.3,
-            shift: sight_shift(0.3),
+            band: 0.002,
         }
     }
 
@@ -344,12 +394,18 @@ mod tests {
         assert!(p.visible(&v(2.05, 0.15), 1, &v(2.1, 0.05), 1));
         // exactly through the corner: one of the real particle beyond it and the two
         // faces' ghosts at the same place
-        let (a, b) = (v(2.05, 0.15), v(1.95, 0.05));
-        let seen = [1, 2 + 3, 2 + 1].map(|t| p.visible(&a, 1, &b, t) as u32);
-        assert_eq!(seen.iter().sum::<u32>(), 1, "{seen:?}");
-        let (a, b) = (v(2.05, 0.05), v(1.95, 0.15));
-        let seen = [1, 2 + 3, 2 + 1].map(|t| p.visible(&a, 1, &b, t) as u32);
-        assert_eq!(seen.iter().sum::<u32>(), 1, "{seen:?}");
+        // faces' ghosts at the same place share it, and the shares sum to 1 as the line
+        // sweeps across the corner
+        for dy in [-0.003, -0.001, -0.0003, 0.0, 0.0004, 0.0015, 0.003] {
+            for (a, b) in [
+                (v(2.05, 0.15), v(1.95, 0.05 + dy)),
+                (v(2.05, 0.05), v(1.95, 0.15 + dy)),
+            ] {
+                let seen = [1, 2 + 3, 2 + 2, 2 + 1].map(|t| p.weight(&a, 1, &b, t));
+                let sum: f64 = seen.iter().sum();
+                assert!((sum - 1.0).abs() < 1e-12, "{seen:?}");
+            }
+        }
     }
 
     #[test]
@@ -362,9 +418,16 @@ mod tests {
         assert!(p.visible(&v(1.55, 0.02), top, &v(1.5, 0.15), 1));
         // not from below
         assert!(!p.visible(&v(1.5, -0.05), 1, &v(1.55, 0.02), top));
-        // from the corner region, the point behind the corner belongs to one face only
+        // from the corner region, the point behind the corner is shared by the two faces
         let (c, g) = (v(2.03, 0.13), v(1.97, 0.07));
-        assert!(p.visible(&c, 1, &g, top) != p.visible(&c, 1, &g, right));
+        let (wt, wr) = (p.weight(&c, 1, &g, top), p.weight(&c, 1, &g, right));
+        assert!(
+            (wt + wr - 1.0).abs() < 1e-12 && (wt - 0.5).abs() < 1e-12,
+            "{wt} {wr}"
+        );
+        // off the corner's band, one face only
+        let g = v(1.97, 0.08);
+        assert!(p.weight(&c, 1, &g, top) == 1.0 && p.weight(&c, 1, &g, right) == 0.0);
         // two ghosts never interact
         assert!(!p.visible(&v(1.5, 0.05), top, &v(1.5, 0.06), top));
     }

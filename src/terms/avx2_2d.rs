@@ -181,12 +181,17 @@ impl<T: Terms> Avx<'_, T> {
                 return 0;
             }
             let mut inside = inside;
+            // the plates' weight of each pair: 0 drops it (its lanes then give exact
+            // zeros), between 0 and 1 near a plate's corner
+            let mut wt = [1.0f64; LANES];
             if T::PLATES {
-                // pairs cut by a plate drop out (their lanes then give exact zeros)
                 let mut seen = 0;
-                for l in 0..LANES {
-                    if m & (1 << l) != 0 && self.nb.visible(p.i, j + l) {
-                        seen |= 1 << l;
+                for (l, w) in wt.iter_mut().enumerate() {
+                    if m & (1 << l) != 0 {
+                        *w = self.nb.weight(p.i, j + l);
+                        if *w > 0.0 {
+                            seen |= 1 << l;
+                        }
                     }
                 }
                 if seen == 0 {
@@ -216,6 +221,11 @@ impl<T: Terms> Avx<'_, T> {
             let tbv = _mm256_unpackhi_pd(lo, hi);
             // masked lanes (past the range, or beyond the support) give exact zeros
             let f = _mm256_and_pd(_mm256_fmadd_pd(tbv, frac, ta), inside);
+            let f = if T::PLATES {
+                _mm256_mul_pd(f, _mm256_loadu_pd(wt.as_ptr()))
+            } else {
+                f
+            };
             let dvx = _mm256_sub_pd(p.vx, _mm256_loadu_pd(self.pvx.add(j)));
             let dvy = _mm256_sub_pd(p.vy, _mm256_loadu_pd(self.pvy.add(j)));
             let pair = Pair {

@@ -109,21 +109,22 @@ impl<const D: usize> Neighborhood<D> {
         (&self.plates, &self.tags)
     }
 
-    /// Whether slots a and b interact (always, without plates).
+    /// The weight (0..1) of the pair of slots a and b (always 1 without plates; see
+    /// `Plates::weight`).
     #[inline(always)]
-    pub fn visible(&self, a: usize, b: usize) -> bool {
+    pub fn weight(&self, a: usize, b: usize) -> f64 {
         if self.tags.is_empty() {
-            return true;
+            return 1.0;
         }
         let (ta, tb) = (self.tags[a], self.tags[b]);
         match (ta, tb) {
-            (0, 0) => true,
+            (0, 0) => 1.0,
             // a plate's ghost is seen only through its face, from within one support of
             // the plate
-            (0, t) | (t, 0) => t < 2,
+            (0, t) | (t, 0) => (t < 2) as u32 as f64,
             _ => {
                 let x = |s: usize| Vect::<D>::from_fn(|k, _| self.data[k * self.stride + s]);
-                self.plates.visible(&x(a), ta, &x(b), tb)
+                self.plates.weight(&x(a), ta, &x(b), tb)
             }
         }
     }

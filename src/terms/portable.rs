@@ -141,10 +141,13 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
                 }
             }
             let mut inside = [false; LANES];
+            // the plates' weight of each pair (1 without plates)
+            let mut wt = [1.0f64; LANES];
             for l in 0..LANES {
                 inside[l] = j + l < b && r2[l] < s2;
                 if T::PLATES && inside[l] {
-                    inside[l] = nb.visible(p.i, j + l);
+                    wt[l] = nb.weight(p.i, j + l);
+                    inside[l] = wt[l] > 0.0;
                 }
             }
             if !inside.iter().any(|&t| t) {
@@ -156,7 +159,11 @@ impl<const D: usize, T: Terms> PairRows for Portable<'_, D, T> {
                     continue;
                 }
                 let s = j + l;
-                let f = table.eval(r2[l]);
+                let f = if T::PLATES {
+                    table.eval(r2[l]) * wt[l]
+                } else {
+                    table.eval(r2[l])
+                };
                 let mut dvdx = 0.0;
                 for kk in 0..D {
                     let dv = p.v[kk] - nb.comp(D + kk)[s];

@@ -23,7 +23,7 @@ fn check<const D: usize>(seed0: u64) {
 }
 
 /// `check`, or with `plate` a thin plate across the middle of the tank (2D: pairs cut by
-/// it drop out; the brute force asks `Neighborhood::visible` of every pair).
+/// it drop out; the brute force asks `Neighborhood::weight` of every pair).
 fn check_with<const D: usize>(seed0: u64, plate: bool) {
     let walls = if D == 2 {
         r#"["left", "right", "bottom", "top"]"#
@@ -158,11 +158,12 @@ fn check_with<const D: usize>(seed0: u64, plate: bool) {
                 let src = nb.source(s);
                 let r = x[i] - src.x;
                 let r2 = r.norm_squared();
-                if r2 >= pp.s2 || !nb.visible(nb.slot_of[i] as usize, s) {
+                let wt = nb.weight(nb.slot_of[i] as usize, s);
+                if r2 >= pp.s2 || wt == 0.0 {
                     continue;
                 }
                 pairs += 1;
-                let f = pp.table.eval(r2);
+                let f = pp.table.eval(r2) * wt;
                 let dv = v[i] - src.v;
                 let mut ta = -(pi + src.p) * src.vol * f / rho[i] * r;
                 if visc {
