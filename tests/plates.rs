@@ -118,7 +118,7 @@ fn the_force_on_a_plate_in_hydrostatic_water_is_its_buoyancy() {
     // tolerance 1 %: the exact vertical force on a plate of thickness t and length B in
     // still water is rho g t B (the faces' pressures rho g z integrated); at the
     // hydrostatic start the probe reads the faces' pressures from the particles and the
-    // ghosts, whose pressures are hydrostatic
+    // plate nodes, whose pressures are hydrostatic
     let scene = Scene::from_toml_str(&still_tank()).unwrap();
     let sim = Simulation::new(scene).unwrap();
     let (f, m) = sim.plate_force("plate").unwrap();

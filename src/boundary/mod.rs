@@ -224,27 +224,19 @@ impl<const D: usize> Walls<D> {
                 f(2.0 * wall.pos - x[0]);
             }
         }
-        if !self.plates.is_empty() {
-            self.plates.mirrored_x(x, f);
-        }
     }
 
-    /// Number of ghosts of a particle at x: 2^n - 1 for n walls within one support, plus
-    /// its plate ghosts.
+    /// Number of ghosts of a particle at x: 2^n - 1 for n walls within one support.
     #[inline]
     pub fn ghost_count(&self, x: &Vect<D>) -> usize {
-        let walls = (1usize << self.near(x).1) - 1;
-        if self.plates.is_empty() {
-            walls
-        } else {
-            walls + self.plates.ghost_count(x)
-        }
+        (1usize << self.near(x).1) - 1
     }
 
     /// A ghost at gx of a source at x (pressure p, density rho): its pressure and density
-    /// as the scene's ghost pressure and diffusion form ask.
+    /// as the scene's ghost pressure and diffusion form ask (a plate's node reads each
+    /// fluid neighbour's through this too).
     #[inline(always)]
-    fn ghost_state(&self, x: &Vect<D>, gx: &Vect<D>, p: f64, rho: f64) -> (f64, f64) {
+    pub(crate) fn ghost_state(&self, x: &Vect<D>, gx: &Vect<D>, p: f64, rho: f64) -> (f64, f64) {
         let pg = match self.ghost_pressure {
             GhostPressure::Mirror => p,
             GhostPressure::Hydrostatic => p + rho * self.gravity.dot(&(gx - x)),
@@ -289,7 +281,7 @@ impl<const D: usize> Walls<D> {
         mut emit: impl FnMut(Source<D>, u64),
     ) {
         let (near, n) = self.near(x);
-        if n == 0 && self.plates.is_empty() {
+        if n == 0 {
             return;
         }
         let vol = mass / rho;
@@ -325,22 +317,6 @@ impl<const D: usize> Walls<D> {
                     vv: gvv,
                 },
                 id | mask,
-            );
-        }
-        if !self.plates.is_empty() {
-            let src = Source {
-                x: *x,
-                v: *v,
-                vol,
-                p,
-                rho,
-                vv: *v,
-            };
-            self.plates.ghosts_of(
-                &src,
-                id,
-                |g| (g.p, g.rho) = self.ghost_state(x, &g.x, p, rho),
-                emit,
             );
         }
     }

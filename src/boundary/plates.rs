@@ -1,31 +1,43 @@
-//! Thin rigid plates in the flow: mirror ghosts per face, and a visibility cut.
+//! Thin rigid plates in the flow: fixed ghost nodes behind each face, and a visibility cut.
 //!
-//! A plate is an axis-aligned box, as thin as one particle spacing. Each face is a slip
-//! mirror, like a tank wall: a fluid particle outside a face, within one support of it,
-//! has a ghost mirrored across the face's plane (normal velocity reversed). What makes a
-//! thin plate work is the **visibility criterion** of meshless methods for cracks and
+//! A plate is an axis-aligned box, as thin as one particle spacing. What makes a thin
+//! plate work is the **visibility criterion** of meshless methods for cracks and
 //! non-convex bodies (Belytschko, Lu & Gu 1994, Int. J. Numer. Meth. Eng. 37, 229–256;
 //! Organ, Fleming, Terry & Belytschko 1996, Comput. Mech. 18, 225–235): two points
 //! interact only when the segment between them does not pass through a plate. So fluid
 //! above the plate never sees fluid below it (no pressure leaks through, whatever the
-//! thickness), and a face's ghost is seen only *through that face*: a point sees the ghost
-//! g of face f when it is on f's outer side and the segment to g crosses f's plane inside
-//! the face. Seen from a point, every place behind the plate is then covered once — by a
-//! real particle (line of sight free), or by the mirror image in the face the line of
-//! sight enters — including around a plate's convex corners, where the two faces' mirror
-//! worlds meet along the line through the corner.
+//! thickness).
+//!
+//! What a particle sees behind a face is a lattice of **fixed ghost nodes** (Marrone,
+//! Antuono, Colagrossi, Colicchio, Le Touzé & Graziani 2011, Comput. Methods Appl. Mech.
+//! Engrg. 200, 1526–1542): each face has its own nodes, on the lattice of spacing dx
+//! aligned with the plate's corner, on the face's inner side and within one support of
+//! the face. A node's state is read at its mirror point across the face's plane
+//! (Shepard-interpolated over the fluid the mirror point sees), with the normal velocity
+//! reversed (slip) and, with `ghost_pressure = "hydrostatic"`, the pressure of each fluid
+//! neighbour carried to the node's depth, p_j + ρ_j g·(x_node − x_j), as in the wall
+//! particles of Adami, Hu & Adams (2012, J. Comput. Phys. 231, 7057–7075): a still tank
+//! then gives every node its hydrostatic pressure exactly. A face's node is seen only
+//! *through that face*: a point sees node g of face f when the segment to g enters the
+//! plate through f. Seen from a point, every place behind the plate is then covered once,
+//! by a node of the face the line of sight enters, including around a plate's convex
+//! corners, where the faces' nodes sit on the same lattice (they differ only in the state
+//! they read), so a line of sight sweeping across a corner changes which face's values a
+//! node carries, not where particles are. (Ghosts mirrored from the moving particles, this
+//! module's first design, gave two disordered mirror worlds that did not mesh along the
+//! line through a corner: a still tank drifted at the plate's ends.)
 //!
 //! Pairs need the test only when both points are within one support of a plate (a
 //! segment shorter than the support that crosses a plate has both ends that close): each
 //! packed slot carries a tag (0: far from every plate; 1: a point near one; 2 + face: a
-//! ghost of that face, numbered plate · 2D + face), and the pair loops test the pairs
+//! node of that face, numbered plate · 2D + face), and the pair loops test the pairs
 //! whose two tags are non-zero.
 //!
-//! What this leaves out: a plate ghost is not mirrored again across a tank wall, so where
-//! a plate meets a wall (a vertical plate standing on the bed) the concave corner has no
-//! corner ghost.
+//! What this leaves out: a node is not mirrored across a tank wall, so where a plate meets
+//! a wall (a vertical plate standing on the bed) the concave corner reads what the wall's
+//! ghosts give it.
 
-use super::Source;
+use super::GHOST_BITS;
 use crate::neighbors::Vect;
 use crate::scene::Scene;
 
@@ -112,6 +124,18 @@ impl<const D: usize> PlateBox<D> {
     }
 }
 
+/// A fixed ghost node of a plate face.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlateNode<const D: usize> {
+    pub x: Vect<D>,
+    /// where its state is read: x mirrored across the face's plane
+    pub mirror: Vect<D>,
+    /// the face: plate · 2D + face (axis · 2 + max side)
+    pub face: usize,
+    /// the face's normal axis
+    pub axis: usize,
+}
+
 /// What a line of sight meets of a plate.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Sight {
@@ -138,6 +162,8 @@ pub struct Plates<const D: usize> {
     /// which what is seen passes smoothly from one side to the other (0.1 dx): see
     /// `weight`.
     pub band: f64,
+    /// the faces' fixed ghost nodes (`nodes`)
+    nodes: Vec<PlateNode<D>>,
 }
 
 impl<const D: usize> Default for Plates<D> {
@@ -146,91 +172,94 @@ impl<const D: usize> Default for Plates<D> {
             boxes: Vec::new(),
             support: 0.0,
             band: 0.0,
+            nodes: Vec::new(),
         }
     }
 }
 
 impl<const D: usize> Plates<D> {
     pub fn from_scene(scene: &Scene, support: f64) -> Plates<D> {
-        let band = 0.1 * scene.numerics.dx;
-        Plates {
-            boxes: scene
-                .plate
-                .iter()
-                .map(|p| PlateBox {
-                    min: std::array::from_fn(|k| p.min[k]),
-                    max: std::array::from_fn(|k| p.max[k]),
-                })
-                .collect(),
+        let dx = scene.numerics.dx;
+        let boxes = scene
+            .plate
+            .iter()
+            .map(|p| PlateBox {
+                min: std::array::from_fn(|k| p.min[k]),
+                max: std::array::from_fn(|k| p.max[k]),
+            })
+            .collect();
+        Self::new(boxes, support, dx)
+    }
+
+    /// The plates `boxes` for a kernel support and a particle spacing dx: the corner band
+    /// 0.1 dx, the nodes on the lattice of spacing dx.
+    pub fn new(boxes: Vec<PlateBox<D>>, support: f64, dx: f64) -> Plates<D> {
+        let mut p = Plates {
+            boxes,
             support,
-            band,
+            band: 0.1 * dx,
+            nodes: Vec::new(),
+        };
+        p.nodes = p.lattice_nodes(dx);
+        p
+    }
+
+    /// The nodes of every face (see the module's notes): the points of the lattice
+    /// min + (i + 1/2) dx on the face's inner side and closer than one support to it.
+    fn lattice_nodes(&self, dx: f64) -> Vec<PlateNode<D>> {
+        let s = self.support;
+        let reach = (s / dx).ceil() as i64 + 1;
+        let mut nodes = Vec::new();
+        for (k, b) in self.boxes.iter().enumerate() {
+            let count: [i64; D] =
+                std::array::from_fn(|a| ((b.max[a] - b.min[a]) / dx).ceil() as i64 + 2 * reach);
+            let total: i64 = count.iter().product();
+            for face in 0..2 * D {
+                let (a, max_side, c) = b.plane(face);
+                for lin in 0..total {
+                    let mut rem = lin;
+                    let mut x = Vect::<D>::zeros();
+                    for o in (0..D).rev() {
+                        let i = rem % count[o] - reach;
+                        rem /= count[o];
+                        x[o] = b.min[o] + (i as f64 + 0.5) * dx;
+                    }
+                    let behind = if max_side { x[a] < c } else { x[a] > c };
+                    // distance to the face (the rectangle of the box in the plane)
+                    let mut d2 = (x[a] - c) * (x[a] - c);
+                    for o in (0..D).filter(|&o| o != a) {
+                        let e = (b.min[o] - x[o]).max(x[o] - b.max[o]).max(0.0);
+                        d2 += e * e;
+                    }
+                    if behind && d2 < s * s {
+                        let mut mirror = x;
+                        mirror[a] = 2.0 * c - x[a];
+                        nodes.push(PlateNode {
+                            x,
+                            mirror,
+                            face: k * 2 * D + face,
+                            axis: a,
+                        });
+                    }
+                }
+            }
         }
+        nodes
     }
 
     pub fn is_empty(&self) -> bool {
         self.boxes.is_empty()
     }
 
-    /// The faces of every plate whose mirror ghost of a point at x may be seen: x on the
-    /// face's outer side, closer than one support to its plane and within one support of
-    /// the face along it. Calls f(face number, axis, plane).
-    #[inline]
-    fn mirror_faces(&self, x: &Vect<D>, mut f: impl FnMut(usize, usize, f64)) {
-        let s = self.support;
-        for (k, b) in self.boxes.iter().enumerate() {
-            if b.distance2(x) >= s * s {
-                continue;
-            }
-            for face in 0..2 * D {
-                let (a, max_side, c) = b.plane(face);
-                let d = if max_side { x[a] - c } else { c - x[a] };
-                if d > 0.0
-                    && d < s
-                    && (0..D).all(|o| o == a || (x[o] > b.min[o] - s && x[o] < b.max[o] + s))
-                {
-                    f(k * 2 * D + face, a, c);
-                }
-            }
-        }
+    /// The fixed ghost nodes of every plate face, in a fixed order (plate, face, lattice).
+    pub fn nodes(&self) -> &[PlateNode<D>] {
+        &self.nodes
     }
 
-    /// Number of plate ghosts of a point at x.
+    /// The id of node n: its index above the ghost bits, its face (+1) in the face field.
     #[inline]
-    pub fn ghost_count(&self, x: &Vect<D>) -> usize {
-        let mut n = 0;
-        self.mirror_faces(x, |_, _, _| n += 1);
-        n
-    }
-
-    /// Calls f with the axis-0 coordinate of each plate ghost of x mirrored across a face
-    /// normal to axis 0 (for the halo exchange).
-    #[inline]
-    pub fn mirrored_x(&self, x: &Vect<D>, mut f: impl FnMut(f64)) {
-        self.mirror_faces(x, |_, a, c| {
-            if a == 0 {
-                f(2.0 * c - x[0]);
-            }
-        });
-    }
-
-    /// Emits the plate ghosts of source `src` (a fluid particle, its pressure and density
-    /// as the walls' `ghost` closure completes them) with their ids, in a fixed order.
-    #[inline]
-    pub fn ghosts_of(
-        &self,
-        src: &Source<D>,
-        id: u64,
-        complete: impl Fn(&mut Source<D>),
-        mut emit: impl FnMut(Source<D>, u64),
-    ) {
-        self.mirror_faces(&src.x, |face, a, c| {
-            let mut g = *src;
-            g.x[a] = 2.0 * c - g.x[a];
-            g.v[a] = -g.v[a];
-            g.vv[a] = -g.vv[a];
-            complete(&mut g);
-            emit(g, id | ((face as u64 + 1) << PLATE_SHIFT));
-        });
+    pub fn node_id(&self, n: usize) -> u64 {
+        ((n as u64) << GHOST_BITS) | ((self.nodes[n].face as u64 + 1) << PLATE_SHIFT)
     }
 
     /// The visibility tag of a packed slot (see the module's notes).
@@ -371,14 +400,13 @@ mod tests {
     use super::*;
 
     fn plates() -> Plates<2> {
-        Plates {
-            boxes: vec![PlateBox {
-                min: [1.0, 0.0],
-                max: [2.0, 0.1],
-            }],
-            support: 0.3,
-            band: 0.002,
-        }
+        let boxes = vec![PlateBox {
+            min: [1.0, 0.0],
+            max: [2.0, 0.1],
+        }];
+        let p = Plates::new(boxes, 0.3, 0.02);
+        assert!((p.band - 0.002).abs() < 1e-15);
+        p
     }
 
     fn v(x: f64, y: f64) -> Vect<2> {
@@ -433,24 +461,42 @@ mod tests {
     }
 
     #[test]
-    fn ghosts_mirror_the_faces_a_point_faces() {
+    fn nodes_lie_behind_each_face_on_one_lattice() {
         let p = plates();
-        let src = Source {
-            x: v(1.98, 0.15),
-            v: v(0.1, -0.2),
-            vol: 1.0,
-            p: 0.0,
-            rho: 1.0,
-            vv: v(0.1, -0.2),
+        let b = p.boxes[0];
+        let mut per_face = [0usize; 4];
+        for (n, g) in p.nodes().iter().enumerate() {
+            let (a, max_side, c) = b.plane(g.face);
+            assert_eq!(a, g.axis);
+            // behind the face, mirrored across its plane, within one support of it
+            assert!(if max_side { g.x[a] < c } else { g.x[a] > c });
+            assert!((g.mirror[a] + g.x[a] - 2.0 * c).abs() < 1e-12);
+            assert!((g.x[a] - c).abs() < p.support);
+            // on the lattice min + (i + 1/2) dx
+            for k in 0..2 {
+                let i = (g.x[k] - b.min[k]) / 0.02 - 0.5;
+                assert!((i - i.round()).abs() < 1e-9, "{:?}", g.x);
+            }
+            assert_eq!(p.tag(&g.x, p.node_id(n)), 2 + g.face as u32);
+            per_face[g.face] += 1;
+        }
+        // the top face: 15 rows below it, 50 nodes under the face and up to 15 beyond
+        // each end (fewer in the rows far from the face: the support's round ends)
+        assert!(
+            per_face[3] > 15 * 50 && per_face[3] < 15 * 80,
+            "{per_face:?}"
+        );
+        assert_eq!(per_face[3], per_face[2]);
+        assert_eq!(per_face[0], per_face[1]);
+        // the faces share the lattice: the top face's node beyond the right end is also
+        // one of the right face's
+        let at = |f: usize, x: Vect<2>| {
+            p.nodes()
+                .iter()
+                .any(|g| g.face == f && (g.x - x).norm() < 1e-12)
         };
-        let mut out = Vec::new();
-        p.ghosts_of(&src, 64 << 20, |_| {}, |g, id| out.push((g, id)));
-        // above the top face only (it is not outside the right face)
-        assert_eq!(out.len(), 1);
-        let (g, id) = out[0];
-        assert!((g.x[1] - 0.05).abs() < 1e-15 && g.v[1] == 0.2 && g.v[0] == 0.1);
-        assert_eq!(p.tag(&g.x, id), 2 + 3);
-        assert_eq!(p.tag(&src.x, 64 << 20), 1);
+        assert!(at(3, v(2.01, 0.09)) && at(1, v(1.99, 0.09)) && !at(1, v(2.01, 0.09)));
+        assert_eq!(p.tag(&v(1.5, 0.15), 64 << 20), 1);
         assert_eq!(p.tag(&v(5.0, 0.15), 64 << 20), 0);
         let (mut x, mut u) = (v(1.5, 0.09), v(0.0, -1.0));
         assert!(p.push_out(&mut x, &mut u, &v(1.5, 0.11)));

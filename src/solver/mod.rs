@@ -15,6 +15,7 @@ mod build;
 mod checkpoint;
 mod decomposition;
 mod integrate;
+mod plates;
 mod probes;
 mod wave_channel;
 
@@ -307,18 +308,8 @@ impl<const D: usize> Solver<D> {
             }
             self.halo_of_s.set(!work);
         }
-        let halo = self.halo.borrow();
         let mut nb = self.nb.borrow_mut();
-        nb.build(
-            &self.walls,
-            self.pp.mass,
-            &self.pp.eos,
-            &st.x,
-            &st.v,
-            &st.rho,
-            &self.ids,
-            &halo,
-        );
+        self.build_neighborhood(st, &mut nb);
         let pairs = (self.force)(&self.pp, &mut nb, &st.rho);
         self.stats.evaluations += 1;
         self.stats.pair_interactions += pairs;

@@ -57,6 +57,7 @@ pub struct PairParams<const D: usize> {
 /// Lanes of the pair loop; the packed arrays carry this many padding slots.
 pub const LANES: usize = 4;
 
+mod marrone2011_plate_nodes;
 mod neighborhood;
 pub use neighborhood::{Derivs, Neighborhood, SyncPtr, reserve_with_headroom};
 

@@ -39,6 +39,8 @@ pub struct Neighborhood<const D: usize> {
     /// (`boundary::plates`; padding slots 0).
     pub(super) plates: Plates<D>,
     pub(super) tags: Vec<u32>,
+    /// the slot of each plate node (`Plates::nodes`), whose state `set_plate_nodes` writes
+    pub(super) node_slot: Vec<u32>,
 }
 
 /// The derivatives of the last force evaluation, by owned particle.
@@ -100,6 +102,7 @@ impl<const D: usize> Neighborhood<D> {
             out: Vec::new(),
             plates: Plates::default(),
             tags: Vec::new(),
+            node_slot: Vec::new(),
         }
     }
 
@@ -199,7 +202,9 @@ impl<const D: usize> Neighborhood<D> {
         }
     }
 
-    /// Rebuilds ghosts, bins and packs. `x, v, rho, id` are the owned fluid particles.
+    /// Rebuilds ghosts, bins and packs. `x, v, rho, id` are the owned fluid particles. The
+    /// plates' nodes are packed at their places with the state of still water at rest;
+    /// `set_plate_nodes` gives them theirs.
     #[allow(clippy::too_many_arguments)]
     pub fn build(
         &mut self,
@@ -294,6 +299,23 @@ impl<const D: usize> Neighborhood<D> {
                 &mut self.ghost_id,
             );
         }
+        // the plates' nodes, last
+        let node_base = self.ghosts.len();
+        let nodes = walls.plates.nodes();
+        for (n, g) in nodes.iter().enumerate() {
+            self.ghosts.push(Source {
+                x: g.x,
+                v: Vect::zeros(),
+                vol: mass / eos.rho0,
+                p: eos.pressure(eos.rho0),
+                rho: eos.rho0,
+                vv: Vect::zeros(),
+            });
+            self.ghost_id.push(walls.plates.node_id(n));
+        }
+        self.node_slot.clear();
+        self.node_slot.resize(nodes.len(), 0);
+        let nsp = SyncPtr(self.node_slot.as_mut_ptr());
         let nf = x.len();
         let nh = halo.len();
         let ng = self.ghosts.len();
@@ -367,6 +389,10 @@ impl<const D: usize> Neighborhood<D> {
                     let vh = halo.v[k - nf];
                     (halo.x[k - nf], vh, mass / r, eos.pressure(r), r, vh)
                 } else {
+                    if k - nf - nh >= node_base {
+                        // SAFETY: each node's index appears once in the permutation.
+                        unsafe { nsp.write(k - nf - nh - node_base, s as u32) };
+                    }
                     let g = &ghosts[k - nf - nh];
                     (g.x, g.v, g.vol, g.p, g.rho, g.vv)
                 };

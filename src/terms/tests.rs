@@ -303,3 +303,80 @@ fn symmetric_loop_equals_brute_force_with_a_plate() {
 fn symmetric_loop_equals_brute_force_3d() {
     check::<3>(0x9E37_79B9_7F4A_7C15);
 }
+
+/// The plates' nodes complete the support of the particles around a plate: on the
+/// hydrostatic lattice of tests/data/plate_still_tank.toml (a plate one dx thick), the
+/// pressure acceleration of every particle within two dx of the plate, its corners and
+/// the tips included, equals that of the particle at the same depth far from it, to
+/// 2e-3 g (measured: 1.3e-3 g; the lattice's own imbalance, the same everywhere, is up to
+/// 1.0e-2 g).
+#[test]
+fn plate_nodes_complete_the_support_at_the_corners() {
+    let text = std::fs::read_to_string("tests/data/plate_still_tank.toml").unwrap();
+    let scene = Scene::from_toml_str(&text).unwrap();
+    let dx = scene.numerics.dx;
+    let kernel = Kernel::new(KernelKind::Wendland, 1.5 * dx, 2);
+    let support = kernel.support();
+    let eos = Tait::new(1000.0, scene.sound_speed(), scene.fluid.eos_exponent);
+    let walls = Walls::<2>::from_scene(&scene, support);
+    let mass = 1000.0 * dx * dx;
+    let (b0, b1) = ([0.3, 0.14], [0.55, 0.15]);
+    let (mut x, mut v, mut rho, mut id) = (vec![], vec![], vec![], vec![]);
+    for i in 0..80 {
+        for j in 0..20 {
+            let p = Vect::<2>::new((i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx);
+            if p[0] > b0[0] && p[0] < b1[0] && p[1] > b0[1] && p[1] < b1[1] {
+                continue;
+            }
+            x.push(p);
+            v.push(Vect::<2>::zeros());
+            rho.push(eos.density(1000.0 * 9.81 * (0.2 - p[1])));
+            id.push((x.len() as u64) << 6);
+        }
+    }
+    let grid = Grid::<2>::new([-support; 2], [0.8 + support, 0.3 + support], support);
+    let mut nb = Neighborhood::new(grid, true, false);
+    nb.build(&walls, mass, &eos, &x, &v, &rho, &id, &Halo::default());
+    nb.fill_plate_nodes(&walls, &kernel, &eos, mass);
+    let table = GradTable::new(&kernel);
+    // −(1/ρ_i) Σ_j (p_i + p_j) V_j w_ij ∇W_ij + g, by brute force
+    let acc = |i: usize| {
+        let si = nb.slot_of[i] as usize;
+        let pi = eos.pressure(rho[i]);
+        let mut a = Vect::<2>::new(0.0, -9.81);
+        for s in (0..nb.len()).filter(|&s| s != si) {
+            let src = nb.source(s);
+            let r = x[i] - src.x;
+            let (r2, w) = (r.norm_squared(), nb.weight(si, s));
+            if r2 < support * support && w > 0.0 {
+                a -= (pi + src.p) * src.vol * table.eval(r2) * w / rho[i] * r;
+            }
+        }
+        a
+    };
+    let far = |y: f64| {
+        let i = x
+            .iter()
+            .position(|p| (p[0] - 0.105).abs() < 1e-9 && (p[1] - y).abs() < 1e-9)
+            .unwrap();
+        acc(i)
+    };
+    let (mut worst, mut open, mut n) = (0.0f64, 0.0f64, 0);
+    for (i, p) in x.iter().enumerate() {
+        let dxp = (b0[0] - p[0]).max(p[0] - b1[0]).max(0.0);
+        let dyp = (b0[1] - p[1]).max(p[1] - b1[1]).max(0.0);
+        if dxp.hypot(dyp) < 2.0 * dx {
+            let (a, a0) = (acc(i), far(p[1]));
+            worst = worst.max((a - a0).norm());
+            open = open.max(a0.norm());
+            n += 1;
+        }
+    }
+    assert!(n > 100, "{n} particles near the plate");
+    assert!(
+        open < 1.2e-2 * 9.81,
+        "the lattice's own imbalance {open} m/s²"
+    );
+
+    assert!(worst < 2e-3 * 9.81, "worst difference {worst} m/s²");
+}

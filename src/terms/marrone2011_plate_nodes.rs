@@ -1,0 +1,136 @@
+//! The state of the plates' fixed ghost nodes (`boundary::plates`), read at their mirror
+//! points: the fixed ghost particles of Marrone, Antuono, Colagrossi, Colicchio, Le Touzé
+//! & Graziani (2011, Comput. Methods Appl. Mech. Engrg. 200, 1526–1542), here with a
+//! Shepard (zeroth-order) interpolation, and each fluid neighbour's pressure and density
+//! carried to the node as the scene's ghost pressure asks (`Walls::ghost_state`; with
+//! `ghost_pressure = "hydrostatic"`, p_j + ρ_j g·(x_node − x_j), the wall particles of
+//! Adami, Hu & Adams 2012, J. Comput. Phys. 231, 7057–7075).
+//!
+//! On several ranks a node's state is read by the rank owning its mirror point (whose halo
+//! holds every particle around it) and a maximum over the ranks gives it to all: the
+//! reading is the same sum in the same order as on one rank, so the result does not
+//! depend on the decomposition.
+
+use super::Neighborhood;
+use crate::boundary::Walls;
+use crate::boundary::plates::PlateNode;
+use crate::eos::Tait;
+use crate::kernel::Kernel;
+use crate::neighbors::Vect;
+use rayon::prelude::*;
+
+impl<const D: usize> Neighborhood<D> {
+    /// Values per node in `plate_node_values`: the pressure, the density and the velocity.
+    pub const NODE_VALUES: usize = D + 2;
+
+    /// The state of every plate node read on this neighbourhood, in node order
+    /// (`NODE_VALUES` per node: p, ρ, u), or negative infinities for the nodes whose
+    /// mirror point `read` declines (another rank's).
+    pub fn plate_node_values(
+        &self,
+        walls: &Walls<D>,
+        kernel: &Kernel,
+        eos: &Tait,
+        mass: f64,
+        read: impl Fn(&Vect<D>) -> bool + Sync,
+    ) -> Vec<f64> {
+        let nodes = walls.plates.nodes();
+        let w = Self::NODE_VALUES;
+        let mut out = vec![0.0; nodes.len() * w];
+        out.par_chunks_mut(w)
+            .zip(nodes.par_iter())
+            .for_each(|(o, g)| {
+                if !read(&g.mirror) {
+                    o.fill(f64::NEG_INFINITY);
+                    return;
+                }
+                let (p, rho, u) = self.read_node(walls, kernel, eos, mass, g);
+                o[0] = p;
+                o[1] = rho;
+                o[2..].copy_from_slice(u.as_slice());
+            });
+        out
+    }
+
+    /// Node g's state: the Shepard interpolation at its mirror point over the fluid,
+    /// halo and wall ghosts seen from there (other nodes excluded), each neighbour's
+    /// pressure and density carried to the node, the normal velocity reversed. Where no
+    /// fluid is within the support of the mirror point, still water at rest.
+    fn read_node(
+        &self,
+        walls: &Walls<D>,
+        kernel: &Kernel,
+        eos: &Tait,
+        mass: f64,
+        g: &PlateNode<D>,
+    ) -> (f64, f64, Vect<D>) {
+        let s2 = kernel.support() * kernel.support();
+        let m = g.mirror;
+        let (mut sw, mut sp, mut sr) = (0.0, 0.0, 0.0);
+        let mut su = Vect::<D>::zeros();
+        self.grid.for_each_range(&m, |a, b| {
+            for slot in a..b {
+                let t = self.tags[slot];
+                if t >= 2 {
+                    continue;
+                }
+                let src = self.source(slot);
+                let r2 = (m - src.x).norm_squared();
+                if r2 >= s2 {
+                    continue;
+                }
+                let seen = if t == 0 {
+                    1.0
+                } else {
+                    self.plates.weight(&m, 1, &src.x, 1)
+                };
+                if seen == 0.0 {
+                    continue;
+                }
+                let wj = kernel.w(r2.sqrt()) * src.vol * seen;
+                let (p, rho) = walls.ghost_state(&src.x, &g.x, src.p, mass / src.vol);
+                sw += wj;
+                sp += wj * p;
+                sr += wj * rho;
+                su += src.v * wj;
+            }
+        });
+        if sw < 1e-3 {
+            return (eos.pressure(eos.rho0), eos.rho0, Vect::zeros());
+        }
+        let mut u = su / sw;
+        u[g.axis] = -u[g.axis];
+        (sp / sw, sr / sw, u)
+    }
+
+    /// Writes the plate nodes' states (`plate_node_values`, complete) into their slots.
+    pub fn set_plate_nodes(&mut self, values: &[f64], mass: f64) {
+        let w = Self::NODE_VALUES;
+        let st = self.stride;
+        for (n, &s) in self.node_slot.iter().enumerate() {
+            let o = &values[n * w..(n + 1) * w];
+            let s = s as usize;
+            let (p, rho) = (o[0], o[1]);
+            for k in 0..D {
+                self.data[(D + k) * st + s] = o[2 + k];
+                if self.with_vv {
+                    self.data[(self.vv_base + k) * st + s] = o[2 + k];
+                }
+            }
+            self.data[2 * D * st + s] = mass / rho;
+            self.data[(2 * D + 1) * st + s] = p;
+            if self.with_rho {
+                self.data[(2 * D + 2) * st + s] = rho;
+            }
+        }
+    }
+
+    /// `plate_node_values` and `set_plate_nodes` on one rank.
+    pub fn fill_plate_nodes(&mut self, walls: &Walls<D>, kernel: &Kernel, eos: &Tait, mass: f64) {
+        if self.node_slot.is_empty() {
+            return;
+        }
+        let v = self.plate_node_values(walls, kernel, eos, mass, |_| true);
+        self.set_plate_nodes(&v, mass);
+    }
+}
