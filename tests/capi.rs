@@ -319,3 +319,43 @@ fn the_wavemaker_and_the_reflection_through_the_c_abi() {
         houle_destroy(sim);
     }
 }
+
+#[test]
+fn a_plate_force_through_the_c_abi() {
+    let text = std::fs::read_to_string("tests/data/plate_still_tank.toml").unwrap();
+    let sim = create(&text).unwrap();
+    let rust = houle::Simulation::new(houle::Scene::from_toml_str(&text).unwrap()).unwrap();
+    let (want, want_m) = rust.plate_force("plate").unwrap();
+    unsafe {
+        let (mut f, mut m) = ([7.0f64; 3], 7.0f64);
+        assert_eq!(
+            houle_plate_force(sim, c"plate".as_ptr(), f.as_mut_ptr(), &mut m),
+            houle_status::HOULE_OK
+        );
+        assert_eq!((f, m), (want, want_m));
+        assert!(f[1] > 24.0 && f[2] == 0.0);
+        // bad input: a status, a message, the outputs untouched
+        let (mut g, mut n) = ([7.0f64; 3], 7.0f64);
+        assert_eq!(
+            houle_plate_force(sim, c"nope".as_ptr(), g.as_mut_ptr(), &mut n),
+            houle_status::HOULE_ERR_NOT_FOUND
+        );
+        assert!(message().contains("plates are: plate"), "{}", message());
+        assert_eq!(
+            houle_plate_force(sim, c"plate".as_ptr(), ptr::null_mut(), &mut n),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        assert!(message().contains("force is NULL"), "{}", message());
+        assert_eq!(
+            houle_plate_force(sim, c"plate".as_ptr(), g.as_mut_ptr(), ptr::null_mut()),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        assert!(message().contains("moment is NULL"), "{}", message());
+        assert_eq!(
+            houle_plate_force(ptr::null(), c"plate".as_ptr(), g.as_mut_ptr(), &mut n),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        assert_eq!((g, n), ([7.0; 3], 7.0));
+        houle_destroy(sim);
+    }
+}

@@ -1,6 +1,6 @@
 //! The plates as a host sees them: houle_plate_force.
 
-use super::ffi::{Failure, arg_str, boundary};
+use super::ffi::{Failure, arg_str, boundary, out_ptr, write_out};
 use super::{houle_sim, houle_status, sim_ref};
 use std::ffi::c_char;
 
@@ -28,18 +28,7 @@ pub unsafe extern "C" fn houle_plate_force(
         let h = unsafe { sim_ref(sim) }?;
         // SAFETY: the caller's contract.
         let name = unsafe { arg_str(name, "name") }?;
-        if force.is_null() || moment.is_null() {
-            return Err(Failure::new(
-                houle_status::HOULE_ERR_NULL_ARGUMENT,
-                "force or moment is NULL",
-            ));
-        }
-        if !force.is_aligned() || !moment.is_aligned() {
-            return Err(Failure::new(
-                houle_status::HOULE_ERR_INVALID_ARGUMENT,
-                "force or moment is not aligned for a double",
-            ));
-        }
+        let (force, moment) = (out_ptr(force, "force")?, out_ptr(moment, "moment")?);
         let Some((f, m)) = h.sim.plate_force(name) else {
             let known = h.sim.plate_names();
             return Err(Failure::new(
@@ -54,10 +43,10 @@ pub unsafe extern "C" fn houle_plate_force(
                 },
             ));
         };
-        // SAFETY: checked non-NULL and aligned; the caller's contract gives 3 doubles.
+        // SAFETY: checked by `out_ptr`; the caller's contract gives 3 doubles at `force`.
         unsafe {
             std::slice::from_raw_parts_mut(force, 3).copy_from_slice(&f);
-            moment.write(m);
+            write_out(moment, m);
         }
         Ok(())
     })
