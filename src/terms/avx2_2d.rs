@@ -85,10 +85,6 @@ pub unsafe fn run<T: Terms>(
         masks: std::array::from_fn(|k| {
             _mm256_cmp_pd::<_CMP_LT_OQ>(lane_idx, _mm256_set1_pd(k as f64))
         }),
-        lane_masks: std::array::from_fn(|m| {
-            let lane = |l: usize| if m & (1 << l) != 0 { -1i64 } else { 0 };
-            _mm256_castsi256_pd(_mm256_set_epi64x(lane(3), lane(2), lane(1), lane(0)))
-        }),
         nb,
         _terms: std::marker::PhantomData,
     };
@@ -127,8 +123,6 @@ struct Avx<'a, T: Terms> {
     vnf: __m128i,
     /// masks[k]: the first k lanes valid (k = 1..3 for a range's last, partial group)
     masks: [__m256d; LANES + 1],
-    /// lane_masks[m]: the lanes of the 4-bit mask m (plates only)
-    lane_masks: [__m256d; 16],
     nb: &'a Neighborhood<2>,
     _terms: std::marker::PhantomData<T>,
 }
@@ -198,7 +192,11 @@ impl<T: Terms> Avx<'_, T> {
                     return 0;
                 }
                 m = seen;
-                inside = self.lane_masks[m as usize];
+                // the lanes of the 4-bit mask (made here, not kept in the struct: the
+                // loop without plates is the one before plates, instruction for
+                // instruction)
+                let lane = |l: i32| if m & (1 << l) != 0 { -1i64 } else { 0 };
+                inside = _mm256_castsi256_pd(_mm256_set_epi64x(lane(3), lane(2), lane(1), lane(0)));
             }
             // lanes outside read entry 0 (their value is masked below); inside, r2 < s2
             // keeps the index within the table (TABLE_INTERVALS + 1 entries)
