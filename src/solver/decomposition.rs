@@ -155,37 +155,23 @@ impl<const D: usize> Solver<D> {
             .collect();
         if !sends.is_empty() {
             // one pass: each particle's column and its mirror ghosts' and periodic images'
-            // columns (one per wall normal to x, two images across a periodic x, one per
-            // plate whose end face it is near), tested against every receiver; the
-            // columns then span from the lowest to the highest of them (sending more than
-            // a rank needs is harmless: each particle it holds is a real one)
+            // columns (at most one per wall normal to x, or two images across a periodic x),
+            // tested against every receiver
             for i in 0..st.x.len() {
                 let x = &st.x[i];
-                let c0 = col(x[0]);
-                let mut cols = [c0; 3];
+                let mut cols = [col(x[0]); 3];
                 let mut nc = 1;
-                let (mut c_lo, mut c_hi, mut more) = (c0, c0, false);
                 let mut add = |g: f64| {
-                    let c = col(g);
                     if nc < cols.len() {
-                        cols[nc] = c;
+                        cols[nc] = col(g);
                         nc += 1;
-                    } else {
-                        more = true;
                     }
-                    c_lo = c_lo.min(c);
-                    c_hi = c_hi.max(c);
                 };
                 walls.mirrored_x(x, &mut add);
                 walls.periodic.images_x(x, &mut add);
                 for (q, buf) in sends.iter_mut() {
                     let (a, b) = need(*q);
-                    let wanted = if more {
-                        c_lo <= b && a <= c_hi
-                    } else {
-                        cols[..nc].iter().any(|&c| c >= a && c <= b)
-                    };
-                    if wanted {
+                    if cols[..nc].iter().any(|&c| c >= a && c <= b) {
                         buf.push(self.ids[i]);
                         buf.extend(x.iter().map(|c| c.to_bits()));
                         buf.extend(st.v[i].iter().map(|c| c.to_bits()));
