@@ -227,6 +227,13 @@ impl<const D: usize> PlateBox<D> {
     /// continuous in p and q (a corner passing the line moves the split between 2|2
     /// and 1|3 smoothly).
     fn crossing(&self, p: &Vect<D>, q: &Vect<D>, band: f64) -> f64 {
+        // a segment beside the box along an axis does not reach it (the clip below says
+        // the same, at more cost: most pairs near a plate are of this kind)
+        for k in 0..D {
+            if p[k].max(q[k]) <= self.min[k] || p[k].min(q[k]) >= self.max[k] {
+                return 0.0;
+            }
+        }
         let d = q - p;
         let l2 = d.norm_squared();
         if l2 == 0.0 {
@@ -457,7 +464,6 @@ impl<const D: usize> Plates<D> {
                         // the two faces' shares, between those that have a node at q
                         // (q behind them; the face entered always has)
                         let g = g % (2 * D);
-                        let (f, end, across) = b.entry(p, q);
                         // a node inside the plate is always seen; one beyond it, through
                         // the plate only
                         let o = if b.contains(q) {
@@ -465,6 +471,10 @@ impl<const D: usize> Plates<D> {
                         } else {
                             b.crossing(p, q, self.band)
                         };
+                        if o == 0.0 {
+                            return 0.0;
+                        }
+                        let (f, end, across) = b.entry(p, q);
                         let e = smoothstep(end / self.band);
                         let behind = |f: usize| {
                             let (a, max_side, c) = b.plane(f);

@@ -34,6 +34,8 @@ pub unsafe fn run<T: Terms>(
     debug_assert_eq!(LANES, 4);
     let (tscale, tdata) = pp.table.raw();
     let stride = nb.stride;
+    // the plates' fast path reads four tags at a time: one per packed slot
+    debug_assert!(!T::PLATES || nb.tags.len() >= stride);
     let lane_idx = _mm256_set_pd(3.0, 2.0, 1.0, 0.0);
     let mut k = Avx::<T> {
         tbase: tdata as *const f64,
@@ -129,6 +131,8 @@ struct Avx<'a, T: Terms> {
 
 struct Pass {
     i: usize,
+    /// whether slot i is within one support of a plate (its tag is not 0; plates only)
+    near: bool,
     rho: f64,
     x: __m256d,
     y: __m256d,
@@ -150,7 +154,7 @@ impl<T: Terms> Avx<'_, T> {
     /// The pairs of p.i with the 4 slots j..j + 4 (`FULL`) or with those of them that
     /// `valid` marks (the last, partial group of a range).
     #[inline(always)]
-    unsafe fn group<const OWN: bool, const SCAT: bool, const FULL: bool>(
+    unsafe fn group<const OWN: bool, const SCAT: bool, const FULL: bool, const NEAR: bool>(
         &mut self,
         p: &mut Pass,
         j: usize,
@@ -177,9 +181,26 @@ impl<T: Terms> Avx<'_, T> {
             let mut inside = inside;
             // the plates' weight of each pair: 0 drops it (its lanes then give exact
             // zeros), between 0 and 1 near a plate's corner
-            let mut wt = [1.0f64; LANES];
-            if T::PLATES {
+            let mut wv = None;
+            if T::PLATES && !NEAR {
+                // i far from every plate (`Neighborhood::weight`): it sees fluid whole and
+                // no plate's node (tags >= 2); the four tags at once (SAFETY: j + 4 <=
+                // stride = tags.len(), as for the data loads)
+                let t = _mm_loadu_si128(self.nb.tags.as_ptr().add(j) as *const __m128i);
+                let nodes =
+                    _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(t, _mm_set1_epi32(1))));
+                if nodes & m != 0 {
+                    m &= !nodes;
+                    if m == 0 {
+                        return 0;
+                    }
+                    let lane = |l: i32| if m & (1 << l) != 0 { -1i64 } else { 0 };
+                    inside =
+                        _mm256_castsi256_pd(_mm256_set_epi64x(lane(3), lane(2), lane(1), lane(0)));
+                }
+            } else if T::PLATES {
                 let mut seen = 0;
+                let mut wt = [1.0f64; LANES];
                 for (l, w) in wt.iter_mut().enumerate() {
                     if m & (1 << l) != 0 {
                         *w = self.nb.weight(p.i, j + l);
@@ -192,6 +213,8 @@ impl<T: Terms> Avx<'_, T> {
                     return 0;
                 }
                 m = seen;
+                // in registers (a vector load of the four stores stalls their forwarding)
+                wv = Some(_mm256_set_pd(wt[3], wt[2], wt[1], wt[0]));
                 // the lanes of the 4-bit mask (made here, not kept in the struct: the
                 // loop without plates is the one before plates, instruction for
                 // instruction)
@@ -219,10 +242,10 @@ impl<T: Terms> Avx<'_, T> {
             let tbv = _mm256_unpackhi_pd(lo, hi);
             // masked lanes (past the range, or beyond the support) give exact zeros
             let f = _mm256_and_pd(_mm256_fmadd_pd(tbv, frac, ta), inside);
-            let f = if T::PLATES {
-                _mm256_mul_pd(f, _mm256_loadu_pd(wt.as_ptr()))
-            } else {
-                f
+            // (far from the plates every weight is 1: f as it is, bit for bit)
+            let f = match wv {
+                Some(w) if T::PLATES => _mm256_mul_pd(f, w),
+                _ => f,
             };
             let dvx = _mm256_sub_pd(p.vx, _mm256_loadu_pd(self.pvx.add(j)));
             let dvy = _mm256_sub_pd(p.vy, _mm256_loadu_pd(self.pvy.add(j)));
@@ -336,12 +359,24 @@ impl<T: Terms> Avx<'_, T> {
         let mut j = a;
         let all = self.masks[LANES];
         unsafe {
-            while j + LANES <= b {
-                cnt += self.group::<OWN, SCAT, true>(p, j, all);
-                j += LANES;
-            }
-            if j < b {
-                cnt += self.group::<OWN, SCAT, false>(p, j, self.masks[b - j]);
+            // a pass near a plate has its own loop: the visibility test's calls would
+            // otherwise make every pass keep its vectors in memory
+            if T::PLATES && p.near {
+                while j + LANES <= b {
+                    cnt += self.group::<OWN, SCAT, true, true>(p, j, all);
+                    j += LANES;
+                }
+                if j < b {
+                    cnt += self.group::<OWN, SCAT, false, true>(p, j, self.masks[b - j]);
+                }
+            } else {
+                while j + LANES <= b {
+                    cnt += self.group::<OWN, SCAT, true, false>(p, j, all);
+                    j += LANES;
+                }
+                if j < b {
+                    cnt += self.group::<OWN, SCAT, false, false>(p, j, self.masks[b - j]);
+                }
             }
         }
         cnt as u64
@@ -380,6 +415,7 @@ impl<T: Terms> PairRows for Avx<'_, T> {
             };
             Pass {
                 i,
+                near: T::PLATES && self.nb.tags[i] != 0,
                 rho,
                 x: _mm256_set1_pd(*self.px.add(i)),
                 y: _mm256_set1_pd(*self.py.add(i)),
