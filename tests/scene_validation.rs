@@ -47,15 +47,21 @@ fn good_scene_parses_with_defaults() {
     assert_eq!(sim.particle_count(), 20 * 15);
 }
 
+/// Every scene in scenes/ parses and builds (the build checks what parsing cannot: gauge
+/// spacings against the wavelength, plates against the fluid, ...).
 #[test]
 fn shipped_scenes_are_valid() {
-    for f in [
-        "scenes/dam_break.toml",
-        "scenes/hydrostatic.toml",
-        "scenes/martin_moyce.toml",
-    ] {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(f);
-        Scene::from_file(&path).unwrap_or_else(|e| panic!("{f}: {e}"));
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
+    let mut files: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 8, "{files:?}");
+    for path in files {
+        let s = Scene::from_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        Simulation::new(s).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
     }
 }
 

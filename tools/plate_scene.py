@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""The seed's plate channel (scenes/plate_channel.toml) at one frequency, resolution and
+paddle amplitude, for scripts/plate_validation.sh.
+
+    tools/plate_scene.py SCENE FREQUENCY DX AMPLITUDE [ROUND_TRIPS] > input.toml
+
+Linear theory (depth 0.2 m) gives the wavelength L and the group velocity cg. The gauges:
+15 upstream every L/24 (a span of 7/12 L, at least the half wavelength the envelope method
+needs), the last one depth (0.2 m) before the plate's leading edge, out of its evanescent
+field; 15 downstream every L/24 from 0.2 m past the trailing edge. Mansard & Funke on the
+upstream gauges 0, 2 and 7 (spacings L/12 and 7L/24, far from the method's singularities).
+
+The window: the reflection between the plate and the paddle fills in over round trips of
+2 x_plate / cg (5 s at 1.224 Hz). It starts after the ramp (two periods), the front's
+travel to the plate, ROUND_TRIPS (default 2) round trips and two more periods, rounded up
+to a whole number of periods from t = 0, and lasts six periods.
+Prints the scene; the window and the run's end on stderr as `window T0 T1`.
+"""
+
+import math
+import re
+import sys
+
+DEPTH, G = 0.2, 9.81
+LEAD, TRAIL = 1.875, 2.125  # the plate's ends in the scene (m)
+
+
+def linear(f):
+    w = 2 * math.pi * f
+    k = w * w / G / math.sqrt(math.tanh(w * w / G * DEPTH))
+    for _ in range(60):
+        t = math.tanh(k * DEPTH)
+        k -= (G * k * t - w * w) / (G * t + G * k * DEPTH * (1 - t * t))
+    cg = 0.5 * w / k * (1 + 2 * k * DEPTH / math.sinh(2 * k * DEPTH))
+    return 2 * math.pi / k, cg
+
+
+def main():
+    scene, f, dx, amp = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
+    trips = int(sys.argv[5]) if len(sys.argv) > 5 else 2
+    L, cg = linear(f)
+    T = 1 / f
+    n = 15
+    s = L / 24
+    up0 = LEAD - DEPTH - (n - 1) * s
+    dn0 = TRAIL + DEPTH
+    t0 = 2 * T + LEAD / cg + trips * 2 * LEAD / cg + 2 * T
+    t0 = math.ceil(t0 / T) * T
+    t1 = t0 + 6 * T
+    text = open(scene).read()
+    subs = [
+        (r"(?m)^end_time = .*$", f"end_time = {t1 + 0.05:.3f}"),
+        (r"(?m)^dx = .*$", f"dx = {dx}"),
+        (r"(?m)^amplitude = .*$", f"amplitude = {amp}"),
+        (r"(?m)^frequency = .*$", f"frequency = {f}"),
+        (r"(?m)^window = .*$", f"window = [{t0:.4f}, {t1:.4f}]"),
+        (
+            r'(?m)^(name = "g"\nkind = "elevation"\n)x = .*$',
+            rf"\g<1>x = {{ start = {up0:.5f}, spacing = {s:.5f}, count = {n} }}",
+        ),
+        (
+            r'(?m)^(name = "t"\nkind = "elevation"\n)x = .*$',
+            rf"\g<1>x = {{ start = {dn0:.5f}, spacing = {s:.5f}, count = {n} }}",
+        ),
+    ]
+    for pat, rep in subs:
+        text, k = re.subn(pat, rep, text)
+        if k == 0:
+            sys.exit(f"plate_scene.py: {pat!r} not found in {scene}")
+
+    def gauges(prefix):
+        return "gauges = [" + ", ".join(f'"{prefix}_{i}"' for i in range(n)) + "]"
+
+    # the analyses' gauge lists, in the order R (upstream envelope), R_mf, T (downstream)
+    lists = iter([gauges("g"), 'gauges = ["g_0", "g_2", "g_7"]', gauges("t")])
+    text = re.sub(r"(?m)^gauges = .*$", lambda _: next(lists), text)
+    print(text, end="")
+    print(f"window {t0:.4f} {t1:.4f}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()
