@@ -101,10 +101,11 @@ impl<const D: usize> PlateBox<D> {
         d2
     }
 
-    /// What the segment p→q meets of the box shifted by `off`: nothing, the face it
-    /// enters through, or (p inside) the box itself. Touching counts as nothing.
+    /// The segment p→q clipped by the box shifted by `off`: None when it misses (touching
+    /// counts as a miss), else the parameter t0 in [0, 1) where it enters and the face it
+    /// enters through (axis · 2 + max side; None when p is inside).
     #[inline(always)]
-    fn sight(&self, p: &Vect<D>, q: &Vect<D>, off: &Vect<D>) -> Sight {
+    fn clip(&self, p: &Vect<D>, q: &Vect<D>, off: &Vect<D>) -> Option<(f64, Option<usize>)> {
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
         let mut face = None;
         for k in 0..D {
@@ -112,7 +113,7 @@ impl<const D: usize> PlateBox<D> {
             let d = q[k] - p[k];
             if d == 0.0 {
                 if p[k] <= lo || p[k] >= hi {
-                    return Sight::Clear;
+                    return None;
                 }
             } else {
                 let a = (lo - p[k]) / d;
@@ -129,11 +130,21 @@ impl<const D: usize> PlateBox<D> {
                 }
                 t1 = t1.min(tf);
                 if t0 >= t1 {
-                    return Sight::Clear;
+                    return None;
                 }
             }
         }
-        face.map_or(Sight::Inside, Sight::Face)
+        Some((t0, face))
+    }
+
+    /// What the segment p→q meets of the box shifted by `off`: nothing, the face it
+    /// enters through, or (p inside) the box itself. Touching counts as nothing.
+    #[inline(always)]
+    fn sight(&self, p: &Vect<D>, q: &Vect<D>, off: &Vect<D>) -> Sight {
+        match self.clip(p, q, off) {
+            None => Sight::Clear,
+            Some((_, face)) => face.map_or(Sight::Inside, Sight::Face),
+        }
     }
 
     /// Where the segment p→q (2D) enters the box: the face (axis · 2 + max side), the
@@ -143,31 +154,7 @@ impl<const D: usize> PlateBox<D> {
     /// corner, where the distance is 0.
     fn entry(&self, p: &Vect<D>, q: &Vect<D>) -> (usize, f64, usize) {
         let d = q - p;
-        let (mut t0, mut t1) = (0.0f64, 1.0f64);
-        let mut face = None;
-        let mut hit = true;
-        for k in 0..D {
-            let (lo, hi) = (self.min[k], self.max[k]);
-            if d[k] == 0.0 {
-                if p[k] <= lo || p[k] >= hi {
-                    hit = false;
-                }
-            } else {
-                let a = (lo - p[k]) / d[k];
-                let b = (hi - p[k]) / d[k];
-                let (tn, tf, f) = if a < b {
-                    (a, b, 2 * k)
-                } else {
-                    (b, a, 2 * k + 1)
-                };
-                if tn > t0 {
-                    t0 = tn;
-                    face = Some(f);
-                }
-                t1 = t1.min(tf);
-            }
-        }
-        let (f, at) = if hit && t0 < t1 {
+        let (f, at) = if let Some((t0, face)) = self.clip(p, q, &Vect::<D>::zeros()) {
             match face {
                 Some(f) => (f, p + d * t0),
                 None => {
