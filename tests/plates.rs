@@ -4,7 +4,8 @@
 //! The still tank with a plate is held to the hydrostatic test's bounds (every particle
 //! slower than 2 % of sqrt(g H), the pressure on both faces within 2 % of hydrostatic)
 //! over 2 s. Not yet over the hydrostatic test's 5 s: the plate's ends stir the tank to
-//! 0.04 m/s by then (docs/VALIDATION.md "Plates").
+//! 0.04 m/s by then (docs/VALIDATION.md "Plates"). The seed's plate channel, coarse, holds the
+//! band of |R| and |T| it reaches at depth/dx = 10.
 
 use houle::scene::Scene;
 use houle::simulation::Simulation;
@@ -189,4 +190,112 @@ fn a_still_tank_with_a_plate_stays_still_for_2_s() {
         "a face pressure off by {:.2} %",
         100.0 * worst_p
     );
+}
+
+/// The seed's plate channel (scenes/plate_channel.toml at 1.224 Hz) coarsened for CI:
+/// depth/dx = 10 (the plate 2 dx = 0.02 m thick, its top still 0.05 m below the surface),
+/// 18 s, the scene's own analyses over its window of eight periods (11.44-17.97 s).
+/// Reference: linear theory (`houle plate-theory`), |R| = 0.741, |T| = 0.672; this
+/// resolution is far from it, and the test holds it to the band it reaches (a regression
+/// test, not a validation): measured |R| = 0.396 (envelope), 0.371 (Mansard & Funke),
+/// |T| = 0.355; at depth/dx = 20, 0.58 and 0.53, not closer at 28 (docs/VALIDATION.md,
+/// "Plates: the reflection curve"). Bands: |R| 0.40 ± 0.05,
+/// |T| 0.36 ± 0.05, the two methods within 0.05 of each other, R² + T² < 1. And over the
+/// run: no particle lost, none inside the plate, every value finite.
+#[test]
+fn the_seed_plate_reflects_in_the_band_of_its_coarse_resolution() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/plate_channel.toml"
+    ))
+    .unwrap();
+    let edits = [
+        ("\nend_time = 30.0\n", "\nend_time = 18.0\n"),
+        ("\ndx = 0.005\n", "\ndx = 0.02\n"),
+        ("\nmin = [1.875, 0.14]\n", "\nmin = [1.875, 0.13]\n"),
+        (
+            "probe_interval = 0.01",
+            "probe_interval = 0.01\nvtk_interval = 3.0",
+        ),
+    ];
+    let mut text = text;
+    for (from, to) in edits {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    let text = text.replace("window = [22.059, 29.412]", "window = [11.438, 17.973]");
+    let dir = std::env::temp_dir().join(format!("houle_plate_channel_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("plate_channel.toml");
+    std::fs::write(&scene, &text).unwrap();
+    let out = dir.join("out");
+    // the runner, as a user runs the scene
+    let st = std::process::Command::new(env!("CARGO_BIN_EXE_houle"))
+        .args([
+            "run",
+            scene.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ])
+        .status()
+        .unwrap();
+    assert!(st.success());
+    // every snapshot (0, 3, ..., 18 s): the same particles, finite, none inside the plate
+    let (lo, hi) = ([1.875, 0.13], [2.125, 0.15]);
+    let mut counts = Vec::new();
+    for k in 0..=6 {
+        let vtk = std::fs::read_to_string(out.join(format!("particles_{k:06}.vtk"))).unwrap();
+        let mut lines = vtk.lines().skip_while(|l| !l.starts_with("POINTS"));
+        let n: usize = lines
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .nth(1)
+            .unwrap()
+            .parse()
+            .unwrap();
+        let mut inside = 0;
+        for l in lines.by_ref().take(n) {
+            let p: Vec<f64> = l.split_whitespace().map(|v| v.parse().unwrap()).collect();
+            assert!(p.iter().all(|v| v.is_finite()), "snapshot {k}: {l}");
+            inside += (0..2).all(|a| p[a] > lo[a] && p[a] < hi[a]) as usize;
+        }
+        assert_eq!(
+            inside, 0,
+            "snapshot {k}: {inside} particles inside the plate"
+        );
+        assert!(
+            !vtk.contains("NaN") && !vtk.contains("inf"),
+            "snapshot {k} has a non-finite value"
+        );
+        counts.push(n);
+    }
+    assert!(counts.iter().all(|&n| n == counts[0]), "{counts:?}");
+    let json = std::fs::read_to_string(out.join("analysis.json")).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    // "name": {... "reflection_coefficient": x, "incident_height": y ...}
+    let field = |name: &str, key: &str| -> f64 {
+        let at = json
+            .find(&format!("\"{name}\": {{"))
+            .unwrap_or_else(|| panic!("{json}"));
+        let rest = &json[at..];
+        let rest = &rest[rest
+            .find(&format!("\"{key}\": "))
+            .unwrap_or_else(|| panic!("{json}"))
+            + key.len()
+            + 4..];
+        rest[..rest.find([',', '}']).unwrap()]
+            .trim()
+            .parse()
+            .unwrap()
+    };
+    let kr = field("R", "reflection_coefficient");
+    let kr_mf = field("R_mf", "reflection_coefficient");
+    let kt = field("T", "incident_height") / field("R", "incident_height");
+    println!("|R| envelope {kr:.3}, Mansard-Funke {kr_mf:.3}, |T| {kt:.3}");
+    assert!((kr - 0.40).abs() < 0.05, "|R| = {kr}");
+    assert!((kt - 0.36).abs() < 0.05, "|T| = {kt}");
+    assert!((kr - kr_mf).abs() < 0.05, "{kr} against {kr_mf}");
+    assert!(kr * kr + kt * kt < 1.0);
 }
