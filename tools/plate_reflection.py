@@ -13,6 +13,7 @@ Prints a markdown table. The PNG (matplotlib, if installed) draws the theory's c
 
 import json
 import math
+import os
 import re
 import subprocess
 import sys
@@ -65,7 +66,7 @@ def run(houle, d):
     hi = a["R"]["incident_height"]
     fy = harmonic(f"{d}/probes.csv", "F_y", f, *window)
     heave = math.hypot(*th["heave"]) * RHO * G * hi / 2
-    wall = open(f"{d}/wall_seconds").read().strip() if _exists(f"{d}/wall_seconds") else "?"
+    wall = open(f"{d}/wall_seconds").read().strip() if os.path.exists(f"{d}/wall_seconds") else "?"
     return {
         "dir": d, "frequency": f, "dx": dx, "amplitude": amp, "window": window,
         "R_envelope": a["R"]["reflection_coefficient"], "R_mansard_funke": a["R_mf"]["reflection_coefficient"],
@@ -73,14 +74,6 @@ def run(houle, d):
         "R_theory": th["reflection_coefficient"], "T_theory": th["transmission_coefficient"],
         "force_y": fy, "force_y_theory": heave, "wall_seconds": wall,
     }
-
-
-def _exists(p):
-    try:
-        open(p).close()
-        return True
-    except OSError:
-        return False
 
 
 def main():
