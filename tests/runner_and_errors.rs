@@ -186,3 +186,48 @@ fn runner_without_mpi_refuses_the_mpi_flag() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("built without MPI"), "{err}");
 }
+
+/// A reader that closes the pipe before the output (`houle plate-theory ... | head -c0`,
+/// `houle --help | head -1`) ends the command quietly, not with a panic; a stdout that
+/// cannot be written (/dev/full) is an error with a message and status 1.
+#[test]
+fn a_closed_stdout_is_no_panic() {
+    use std::process::Stdio;
+    let theory = [
+        "plate-theory",
+        "--depth",
+        "0.2",
+        "--submergence",
+        "0.05",
+        "--length",
+        "0.25",
+        "--frequency",
+        "1.224",
+    ];
+    for args in [&theory[..], &["--help"][..]] {
+        for _ in 0..3 {
+            let mut child = Command::new(env!("CARGO_BIN_EXE_houle"))
+                .args(args)
+                .stdout(Stdio::piped())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap();
+            drop(child.stdout.take());
+            let out = child.wait_with_output().unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(out.status.success(), "{args:?}: {err}");
+            assert!(!err.contains("panicked"), "{args:?}: {err}");
+        }
+    }
+    if let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") {
+        let out = Command::new(env!("CARGO_BIN_EXE_houle"))
+            .args(theory)
+            .stdout(full)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{err}");
+        assert!(err.contains("houle: stdout:"), "{err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}

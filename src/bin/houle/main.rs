@@ -9,6 +9,23 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
+/// `println!` for the subcommands' results: a reader that closes the pipe early
+/// (`houle plate-theory ... | head -1`) ends the output quietly instead of a panic; any other
+/// failure to write is the command's error.
+macro_rules! say {
+    ($($arg:tt)*) => {
+        $crate::stdout_line(format_args!($($arg)*))?
+    };
+}
+
+/// Writes one line to stdout (see `say!`).
+fn stdout_line(text: std::fmt::Arguments) -> Result<(), String> {
+    match writeln!(std::io::stdout().lock(), "{text}") {
+        Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => Err(format!("stdout: {e}")),
+        _ => Ok(()),
+    }
+}
+
 mod analysis_json;
 mod plate_theory;
 mod plot;
@@ -538,7 +555,8 @@ fn main() -> ExitCode {
         Ok(cli) => cli,
         Err(e) if !e.use_stderr() => {
             // --help, --version
-            print!("{}", e.render());
+            // a closed pipe (`houle --help | head`) is not a failure
+            let _ = write!(std::io::stdout().lock(), "{}", e.render());
             return ExitCode::SUCCESS;
         }
         Err(e) => {

@@ -52,7 +52,7 @@ pub fn run(a: PlateTheoryArgs) -> Result<(), String> {
         .waves(a.frequency, a.gravity, a.modes as usize)
         .map_err(|e| format!("plate-theory: --{e}"))?;
     if a.json {
-        println!(
+        say!(
             "{{\"depth\": {}, \"submergence\": {}, \"length\": {}, \"frequency\": {}, \"modes\": {}, \"reflection_coefficient\": {}, \"transmission_coefficient\": {}, \"reflection\": [{}, {}], \"transmission\": [{}, {}], \"heave\": [{}, {}], \"pitch\": [{}, {}]}}",
             a.depth,
             a.submergence,
@@ -71,7 +71,7 @@ pub fn run(a: PlateTheoryArgs) -> Result<(), String> {
             w.pitch.im
         );
     } else {
-        println!(
+        say!(
             "plate of {} m at {} m below the surface in {} m of water, f = {} Hz ({} modes): reflection coefficient {:.4}, transmission coefficient {:.4}; vertical force amplitude {:.4} m · ρ g a per unit width, its moment {:.5} m² · ρ g a",
             a.length,
             a.submergence,

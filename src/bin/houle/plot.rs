@@ -182,6 +182,6 @@ pub fn plot(
 
 pub fn run(a: PlotArgs) -> Result<(), String> {
     plot(&a.probes, &a.out, a.columns.as_deref(), (a.width, a.height))?;
-    println!("wrote {}", a.out.display());
+    say!("wrote {}", a.out.display());
     Ok(())
 }

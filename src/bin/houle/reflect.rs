@@ -191,7 +191,7 @@ pub fn run(a: ReflectArgs) -> Result<(), String> {
     let s = reflection::separate(method, &amp, &x, k)?;
     let l = 2.0 * std::f64::consts::PI / k;
     if a.json {
-        println!(
+        say!(
             "{{\"method\": \"{:?}\", \"frequency\": {}, \"wavelength\": {l}, \"reflection_coefficient\": {}, \"incident_height\": {}, \"reflected_height\": {}, \"incident_amplitude\": [{}, {}], \"reflected_amplitude\": [{}, {}]}}",
             a.method,
             a.frequency,
@@ -204,7 +204,7 @@ pub fn run(a: ReflectArgs) -> Result<(), String> {
             s.reflected.im
         );
     } else {
-        println!(
+        say!(
             "{:?} over {start}..{end} s ({} rows), f = {} Hz, L = {l:.4} m: incident height {:.6} m, reflected height {:.6} m, reflection coefficient {:.4}",
             a.method,
             t.len(),
