@@ -192,38 +192,59 @@ fn a_still_tank_with_a_plate_stays_still_for_2_s() {
     );
 }
 
-/// The seed's plate channel (scenes/plate_channel.toml at 1.224 Hz) coarsened for CI:
-/// depth/dx = 10 (the plate 2 dx = 0.02 m thick, its top still 0.05 m below the surface),
-/// 18 s, the scene's own analyses over its window of eight periods (11.44-17.97 s).
+/// The seed's plate channel (scenes/plate_channel.toml at 1.224 Hz) shortened and coarsened
+/// for CI by tools/plate_scene.py (`1.224 0.02 0.005 1 --lead 1.0 --length 3.0`): the plate
+/// 1.0 m from the piston (the round trips that fill the plate-paddle reflection in take
+/// 2.6 s, not 4.9), the channel 3 m, depth/dx = 10 (the plate 2 dx = 0.02 m thick, its top
+/// still 0.05 m below the surface), 15 gauges every L/24 on each side, the analyses over six
+/// periods after one round trip (7.35-12.25 s).
 /// Reference: linear theory (`houle plate-theory`), |R| = 0.741, |T| = 0.672; this
 /// resolution is far from it, and the test holds it to the band it reaches (a regression
-/// test, not a validation): measured |R| = 0.396 (envelope), 0.371 (Mansard & Funke),
-/// |T| = 0.355; at depth/dx = 20, 0.58 and 0.53, not closer at 28 (docs/VALIDATION.md,
-/// "Plates: the reflection curve"). Bands: |R| 0.40 ± 0.05,
-/// |T| 0.36 ± 0.05, the two methods within 0.05 of each other, R² + T² < 1. And over the
-/// run: no particle lost, none inside the plate, every value finite.
+/// test, not a validation): measured |R| = 0.417 (envelope), 0.367 (Mansard & Funke),
+/// |T| = 0.394 (the seed's 5 m channel at this resolution: 0.396, 0.371, 0.355;
+/// docs/VALIDATION.md, "Plates: the reflection curve"). Bands: each of the three within
+/// 0.05 of its value, R² + T² < 1. And over the run: no particle lost, none inside the
+/// plate, every value finite.
 #[test]
 fn the_seed_plate_reflects_in_the_band_of_its_coarse_resolution() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/scenes/plate_channel.toml"
-    ))
-    .unwrap();
+    let root = env!("CARGO_MANIFEST_DIR");
+    let made = std::process::Command::new("python3")
+        .args([
+            &format!("{root}/tools/plate_scene.py"),
+            &format!("{root}/scenes/plate_channel.toml"),
+            "1.224",
+            "0.02",
+            "0.005",
+            "1",
+            "--lead",
+            "1.0",
+            "--length",
+            "3.0",
+        ])
+        .output()
+        .expect("python3 runs tools/plate_scene.py");
+    assert!(
+        made.status.success(),
+        "{}",
+        String::from_utf8_lossy(&made.stderr)
+    );
+    assert_eq!(
+        String::from_utf8_lossy(&made.stderr).trim(),
+        "window 7.3529 12.2549"
+    );
+    let mut text = String::from_utf8(made.stdout).unwrap();
     let edits = [
-        ("\nend_time = 30.0\n", "\nend_time = 18.0\n"),
-        ("\ndx = 0.005\n", "\ndx = 0.02\n"),
-        ("\nmin = [1.875, 0.14]\n", "\nmin = [1.875, 0.13]\n"),
+        ("\nend_time = 12.305\n", "\nend_time = 12.4\n"),
+        ("\nmin = [1.00000, 0.14]\n", "\nmin = [1.00000, 0.13]\n"),
         (
             "probe_interval = 0.01",
-            "probe_interval = 0.01\nvtk_interval = 3.0",
+            "probe_interval = 0.01\nvtk_interval = 2.0",
         ),
     ];
-    let mut text = text;
     for (from, to) in edits {
         assert!(text.contains(from), "{from}");
         text = text.replacen(from, to, 1);
     }
-    let text = text.replace("window = [22.059, 29.412]", "window = [11.438, 17.973]");
     let dir = std::env::temp_dir().join(format!("houle_plate_channel_{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let scene = dir.join("plate_channel.toml");
@@ -241,8 +262,8 @@ fn the_seed_plate_reflects_in_the_band_of_its_coarse_resolution() {
         .status()
         .unwrap();
     assert!(st.success());
-    // every snapshot (0, 3, ..., 18 s): the same particles, finite, none inside the plate
-    let (lo, hi) = ([1.875, 0.13], [2.125, 0.15]);
+    // every snapshot (0, 2, ..., 12 s): the same particles, finite, none inside the plate
+    let (lo, hi) = ([1.0, 0.13], [1.25, 0.15]);
     let mut counts = Vec::new();
     for k in 0..=6 {
         let vtk = std::fs::read_to_string(out.join(format!("particles_{k:06}.vtk"))).unwrap();
@@ -294,8 +315,11 @@ fn the_seed_plate_reflects_in_the_band_of_its_coarse_resolution() {
     let kr_mf = field("R_mf", "reflection_coefficient");
     let kt = field("T", "incident_height") / field("R", "incident_height");
     println!("|R| envelope {kr:.3}, Mansard-Funke {kr_mf:.3}, |T| {kt:.3}");
-    assert!((kr - 0.40).abs() < 0.05, "|R| = {kr}");
-    assert!((kt - 0.36).abs() < 0.05, "|T| = {kt}");
-    assert!((kr - kr_mf).abs() < 0.05, "{kr} against {kr_mf}");
+    assert!((kr - 0.417).abs() < 0.05, "|R| = {kr}");
+    assert!(
+        (kr_mf - 0.367).abs() < 0.05,
+        "|R| (Mansard-Funke) = {kr_mf}"
+    );
+    assert!((kt - 0.394).abs() < 0.05, "|T| = {kt}");
     assert!(kr * kr + kt * kt < 1.0);
 }

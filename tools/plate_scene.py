@@ -2,7 +2,13 @@
 """The seed's plate channel (scenes/plate_channel.toml) at one frequency, resolution and
 paddle amplitude, for scripts/plate_validation.sh.
 
-    tools/plate_scene.py SCENE FREQUENCY DX AMPLITUDE [ROUND_TRIPS] > input.toml
+    tools/plate_scene.py SCENE FREQUENCY DX AMPLITUDE [ROUND_TRIPS] [--lead X] [--length L]
+        > input.toml
+
+--lead moves the plate (its leading edge to X m from the piston, the scene's 1.875 by
+default), --length shortens or lengthens the channel (the tank and the water end at L m;
+the damping zone stays the last wavelength): a shorter channel costs less and its
+plate-paddle round trips are shorter.
 
 Linear theory (depth 0.2 m) gives the wavelength L and the group velocity cg. The gauges:
 15 upstream every L/24 (a span of 7/12 L, at least the half wavelength the envelope method
@@ -17,6 +23,7 @@ to a whole number of periods from t = 0, and lasts six periods.
 Prints the scene; the window and the run's end on stderr as `window T0 T1`.
 """
 
+import argparse
 import math
 import re
 import sys
@@ -36,15 +43,24 @@ def linear(f):
 
 
 def main():
-    scene, f, dx, amp = sys.argv[1], float(sys.argv[2]), float(sys.argv[3]), float(sys.argv[4])
-    trips = int(sys.argv[5]) if len(sys.argv) > 5 else 2
+    ap = argparse.ArgumentParser()
+    ap.add_argument("scene")
+    ap.add_argument("frequency", type=float)
+    ap.add_argument("dx", type=float)
+    ap.add_argument("amplitude", type=float)
+    ap.add_argument("round_trips", type=int, nargs="?", default=2)
+    ap.add_argument("--lead", type=float, default=LEAD)
+    ap.add_argument("--length", type=float)
+    a = ap.parse_args()
+    scene, f, dx, amp, trips = a.scene, a.frequency, a.dx, a.amplitude, a.round_trips
+    lead, trail = a.lead, a.lead + (TRAIL - LEAD)
     L, cg = linear(f)
     T = 1 / f
     n = 15
     s = L / 24
-    up0 = LEAD - DEPTH - (n - 1) * s
-    dn0 = TRAIL + DEPTH
-    t0 = 2 * T + LEAD / cg + trips * 2 * LEAD / cg + 2 * T
+    up0 = lead - DEPTH - (n - 1) * s
+    dn0 = trail + DEPTH
+    t0 = 2 * T + lead / cg + trips * 2 * lead / cg + 2 * T
     t0 = math.ceil(t0 / T) * T
     t1 = t0 + 6 * T
     text = open(scene).read()
@@ -63,6 +79,15 @@ def main():
             rf"\g<1>x = {{ start = {dn0:.5f}, spacing = {s:.5f}, count = {n} }}",
         ),
     ]
+    if a.lead != LEAD:
+        subs.append((rf"(?m)^min = \[{LEAD}, ", f"min = [{lead:.5f}, "))
+        subs.append((rf"(?m)^max = \[{TRAIL}, ", f"max = [{trail:.5f}, "))
+    if a.length is not None:
+        if a.length < dn0 + n * s + L:
+            sys.exit(f"plate_scene.py: --length {a.length} leaves no wavelength of damping "
+                     "past the downstream gauges")
+        subs.append((r"(?m)^max = \[5\.0, 0\.4\]$", f"max = [{a.length}, 0.4]"))
+        subs.append((r"(?m)^max = \[5\.0, 0\.2\]$", f"max = [{a.length}, 0.2]"))
     for pat, rep in subs:
         text, k = re.subn(pat, rep, text)
         if k == 0:
