@@ -11,7 +11,10 @@
 # frequencies. Gauges and window per frequency: tools/plate_scene.py (ROUND_TRIPS=n sets
 # how many plate-paddle round trips the window waits for, default 2). Runs go to
 # validation/plate/dx<DX>_a<AMPLITUDE>_f<f>/ (a finished run is kept: rerunning analyses
-# again); the table covers every finished run there. Threads: RAYON_NUM_THREADS.
+# again); the table covers the finished runs of this DX, AMPLITUDE and channel. Threads: RAYON_NUM_THREADS.
+# SHORT=1: the plate as near the piston and the channel as short as the gauges allow
+# (tools/plate_scene.py --lead auto --length auto: 2.2-4.3 m instead of 5, the plate-paddle
+# round trip half as long), in validation/plate/short_dx<DX>_a<AMPLITUDE>_f<f>/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dx=${1:-0.01}
@@ -19,18 +22,26 @@ amp=${2:-0.005}
 shift $(( $# < 2 ? $# : 2 ))
 freqs=("$@")
 [ ${#freqs[@]} -gt 0 ] || freqs=(0.814 1.02 1.224 1.428 1.633 1.839)
-cargo build --release --quiet
+# HOULE=path: that binary (e.g. a copy, so that rebuilding during the runs changes nothing)
+houle=${HOULE:-target/release/houle}
+[ -n "${HOULE:-}" ] || cargo build --release --quiet
+where=()
+prefix=
+if [ "${SHORT:-0}" = 1 ]; then
+    where=(--lead auto --length auto)
+    prefix=short_
+fi
 for f in "${freqs[@]}"; do
-    out=validation/plate/dx${dx}_a${amp}_f${f}
+    out=validation/plate/${prefix}dx${dx}_a${amp}_f${f}
     if [ ! -f "$out/wall_seconds" ]; then
         mkdir -p "$out"
         python3 tools/plate_scene.py scenes/plate_channel.toml "$f" "$dx" "$amp" \
-            "${ROUND_TRIPS:-2}" > "$out/input.toml"
+            "${ROUND_TRIPS:-2}" "${where[@]}" > "$out/input.toml"
         start_s=$(date +%s.%N)
-        target/release/houle run "$out/input.toml" --out "$out" --quiet
+        "$houle" run "$out/input.toml" --out "$out" --quiet
         python3 -c "print(round($(date +%s.%N) - $start_s, 1))" > "$out/wall_seconds"
     fi
 done
 mkdir -p docs/img
-python3 tools/plate_reflection.py target/release/houle validation/plate/*/ \
+python3 tools/plate_reflection.py "$houle" validation/plate/${prefix}dx${dx}_a${amp}_f*/ \
     --png docs/img/plate_reflection.png --json validation/plate/summary.json

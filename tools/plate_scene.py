@@ -8,7 +8,10 @@ paddle amplitude, for scripts/plate_validation.sh.
 --lead moves the plate (its leading edge to X m from the piston, the scene's 1.875 by
 default), --length shortens or lengthens the channel (the tank and the water end at L m;
 the damping zone stays the last wavelength): a shorter channel costs less and its
-plate-paddle round trips are shorter.
+plate-paddle round trips are shorter. `--lead auto` puts the first upstream gauge one depth
+from the piston (at least 1.0 m for the plate's lead, on a 0.05 m grid: the plate's faces
+stay on the particle lattice); `--length auto` leaves one wavelength of damping past the
+last downstream gauge (on a 0.1 m grid).
 
 Linear theory (depth 0.2 m) gives the wavelength L and the group velocity cg. The gauges:
 15 upstream every L/24 (a span of 7/12 L, at least the half wavelength the envelope method
@@ -49,17 +52,29 @@ def main():
     ap.add_argument("dx", type=float)
     ap.add_argument("amplitude", type=float)
     ap.add_argument("round_trips", type=int, nargs="?", default=2)
-    ap.add_argument("--lead", type=float, default=LEAD)
-    ap.add_argument("--length", type=float)
+    ap.add_argument("--lead", default=str(LEAD))
+    ap.add_argument("--length")
     a = ap.parse_args()
     scene, f, dx, amp, trips = a.scene, a.frequency, a.dx, a.amplitude, a.round_trips
-    lead, trail = a.lead, a.lead + (TRAIL - LEAD)
     L, cg = linear(f)
     T = 1 / f
     n = 15
     s = L / 24
+    if a.lead == "auto":
+        lead = max(1.0, math.ceil((2 * DEPTH + (n - 1) * s) / 0.05 - 1e-9) * 0.05)
+    else:
+        lead = float(a.lead)
+    trail = lead + (TRAIL - LEAD)
     up0 = lead - DEPTH - (n - 1) * s
     dn0 = trail + DEPTH
+    if up0 < DEPTH - 1e-9:
+        sys.exit(f"plate_scene.py: --lead {lead} puts the first gauge {up0:.3f} m from the "
+                 f"piston, less than one depth (at {f} Hz the gauges span {(n - 1) * s:.3f} m)")
+    length = None
+    if a.length == "auto":
+        length = math.ceil((dn0 + (n - 1) * s + L) / 0.1 - 1e-9) * 0.1
+    elif a.length is not None:
+        length = float(a.length)
     t0 = 2 * T + lead / cg + trips * 2 * lead / cg + 2 * T
     t0 = math.ceil(t0 / T) * T
     t1 = t0 + 6 * T
@@ -79,15 +94,15 @@ def main():
             rf"\g<1>x = {{ start = {dn0:.5f}, spacing = {s:.5f}, count = {n} }}",
         ),
     ]
-    if a.lead != LEAD:
+    if lead != LEAD:
         subs.append((rf"(?m)^min = \[{LEAD}, ", f"min = [{lead:.5f}, "))
         subs.append((rf"(?m)^max = \[{TRAIL}, ", f"max = [{trail:.5f}, "))
-    if a.length is not None:
-        if a.length < dn0 + n * s + L:
-            sys.exit(f"plate_scene.py: --length {a.length} leaves no wavelength of damping "
-                     "past the downstream gauges")
-        subs.append((r"(?m)^max = \[5\.0, 0\.4\]$", f"max = [{a.length}, 0.4]"))
-        subs.append((r"(?m)^max = \[5\.0, 0\.2\]$", f"max = [{a.length}, 0.2]"))
+    if length is not None:
+        if length < dn0 + (n - 1) * s + L - 1e-9:
+            sys.exit(f"plate_scene.py: --length {length} leaves less than a wavelength of "
+                     "damping past the downstream gauges")
+        subs.append((r"(?m)^max = \[5\.0, 0\.4\]$", f"max = [{round(length, 2)}, 0.4]"))
+        subs.append((r"(?m)^max = \[5\.0, 0\.2\]$", f"max = [{round(length, 2)}, 0.2]"))
     for pat, rep in subs:
         text, k = re.subn(pat, rep, text)
         if k == 0:
