@@ -5,7 +5,8 @@
 //! slower than 2 % of sqrt(g H), the pressure on both faces within 2 % of hydrostatic)
 //! over 2 s. Not yet over the hydrostatic test's 5 s: the plate's ends stir the tank to
 //! 0.04 m/s by then (docs/VALIDATION.md "Plates"). The seed's plate channel, coarse, holds the
-//! band of |R| and |T| it reaches at depth/dx = 10.
+//! band of |R| and |T| it reaches at depth/dx = 10. A vertical plate keeps the far side of a
+//! dam break dry.
 
 use houle::scene::Scene;
 use houle::simulation::Simulation;
@@ -322,4 +323,77 @@ fn the_seed_plate_reflects_in_the_band_of_its_coarse_resolution() {
     );
     assert!((kt - 0.394).abs() < 0.05, "|T| = {kt}");
     assert!(kr * kr + kt * kt < 1.0);
+}
+
+/// A vertical plate one dx thick standing on the bed across the tank, water on its left
+/// only, thrown at it by a dam break (a column 0.2 m wide and 0.12 m high, 0.1 m from the
+/// plate, its front running up the plate): for 2 s no particle ever reaches the plate's
+/// face (x >= 0.30 m), so none is inside it or beyond it, none is lost, every value stays
+/// finite (the issue's "a tank with water on one side of a vertical plate only keeps the
+/// other side dry", corners included: the foot on the bed and the top the run-up climbs
+/// towards). Measured: the run-up reaches y = 0.40 m (the plate stands to 0.5 m; with a
+/// 0.15 m column and a plate to 0.35 m the jet went over the top at 0.32 s, as it should),
+/// the largest F_x 365 N/m.
+#[test]
+fn a_vertical_plate_keeps_its_far_side_dry() {
+    let text = r#"
+dim = 2
+end_time = 2.0
+[fluid]
+gravity = [0.0, -9.81]
+reference_depth = 0.12
+[numerics]
+dx = 0.01
+kernel = "wendland"
+h_over_dx = 1.5
+ghost_pressure = "hydrostatic"
+viscosity = { artificial = 0.01 }
+density_diffusion = { delta = 0.1, form = "fourtakas" }
+[tank]
+min = [0.0, 0.0]
+max = [0.6, 0.6]
+walls = ["left", "right", "bottom"]
+[[fluid_box]]
+min = [0.0, 0.0]
+max = [0.2, 0.12]
+[[plate]]
+name = "wall"
+min = [0.3, 0.0]
+max = [0.31, 0.5]
+[[probe]]
+name = "F"
+kind = "force"
+plate = "wall"
+"#;
+    let scene = Scene::from_toml_str(text).unwrap();
+    let mut sim = Simulation::new(scene).unwrap();
+    let n = sim.positions().len() / 2;
+    let (mut x_max, mut y_max, mut f_max) = (0.0f64, 0.0f64, 0.0f64);
+    for k in 1..=100 {
+        sim.advance(0.02 * k as f64).unwrap();
+        let p = sim.positions();
+        assert_eq!(
+            p.len() / 2,
+            n,
+            "a particle was lost by {} s",
+            0.02 * k as f64
+        );
+        assert!(p.iter().all(|v| v.is_finite()));
+        for c in p.chunks(2) {
+            x_max = x_max.max(c[0]);
+            y_max = y_max.max(c[1]);
+        }
+        let (f, _) = sim.plate_force("wall").unwrap();
+        assert!(f.iter().all(|v| v.is_finite()));
+        f_max = f_max.max(f[0]);
+    }
+    println!(
+        "rightmost particle x = {x_max:.4} m, highest y = {y_max:.4} m, largest F_x {f_max:.1} N/m"
+    );
+    assert!(
+        x_max < 0.3,
+        "a particle reached x = {x_max} (the plate is 0.30-0.31 m)"
+    );
+    // the water did reach the plate and push it
+    assert!(x_max > 0.28 && f_max > 0.0, "x_max {x_max}, F_x {f_max}");
 }
