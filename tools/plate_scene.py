@@ -11,7 +11,9 @@ the damping zone stays the last wavelength): a shorter channel costs less and it
 plate-paddle round trips are shorter. `--lead auto` puts the first upstream gauge one depth
 from the piston (at least 1.0 m for the plate's lead, on a 0.05 m grid: the plate's faces
 stay on the particle lattice); `--length auto` leaves one wavelength of damping past the
-last downstream gauge (on a 0.1 m grid).
+last downstream gauge (on a 0.1 m grid). --no-plate: the same channel, gauges and analyses
+without the plate (and its force probe): the empty channel's own decay between the two
+arrays, to calibrate |T| against.
 
 Linear theory (depth 0.2 m) gives the wavelength L and the group velocity cg. The gauges:
 15 upstream every L/24 (a span of 7/12 L, at least the half wavelength the envelope method
@@ -54,6 +56,7 @@ def main():
     ap.add_argument("round_trips", type=int, nargs="?", default=2)
     ap.add_argument("--lead", default=str(LEAD))
     ap.add_argument("--length")
+    ap.add_argument("--no-plate", action="store_true")
     a = ap.parse_args()
     scene, f, dx, amp, trips = a.scene, a.frequency, a.dx, a.amplitude, a.round_trips
     L, cg = linear(f)
@@ -107,6 +110,12 @@ def main():
         text, k = re.subn(pat, rep, text)
         if k == 0:
             sys.exit(f"plate_scene.py: {pat!r} not found in {scene}")
+
+    if a.no_plate:
+        for table in (r"\[\[plate\]\]\n", r'\[\[probe\]\]\nname = "F"\n'):
+            text, k = re.subn(rf"(?s){table}.*?\n\n", "", text, count=1)
+            if k == 0:
+                sys.exit(f"plate_scene.py: {table!r} not found in {scene}")
 
     def gauges(prefix):
         return "gauges = [" + ", ".join(f'"{prefix}_{i}"' for i in range(n)) + "]"
