@@ -15,6 +15,8 @@
 # SHORT=1: the plate as near the piston and the channel as short as the gauges allow
 # (tools/plate_scene.py --lead auto --length auto: 2.2-4.3 m instead of 5, the plate-paddle
 # round trip half as long), in validation/plate/short_dx<DX>_a<AMPLITUDE>_f<f>/.
+# EMPTY=1: each channel also without its plate (empty_<run>/ beside the run): the table's
+# |T| / tau, the transmission calibrated by the empty channel's own decay between the arrays.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dx=${1:-0.01}
@@ -31,16 +33,25 @@ if [ "${SHORT:-0}" = 1 ]; then
     where=(--lead auto --length auto)
     prefix=short_
 fi
+kinds=(plate)
+[ "${EMPTY:-0}" = 1 ] && kinds+=(empty)
 for f in "${freqs[@]}"; do
-    out=validation/plate/${prefix}dx${dx}_a${amp}_f${f}
-    if [ ! -f "$out/wall_seconds" ]; then
-        mkdir -p "$out"
-        python3 tools/plate_scene.py scenes/plate_channel.toml "$f" "$dx" "$amp" \
-            "${ROUND_TRIPS:-2}" "${where[@]}" > "$out/input.toml"
-        start_s=$(date +%s.%N)
-        "$houle" run "$out/input.toml" --out "$out" --quiet
-        python3 -c "print(round($(date +%s.%N) - $start_s, 1))" > "$out/wall_seconds"
-    fi
+    for kind in "${kinds[@]}"; do
+        out=validation/plate/${prefix}dx${dx}_a${amp}_f${f}
+        extra=()
+        if [ "$kind" = empty ]; then
+            out=validation/plate/empty_${prefix}dx${dx}_a${amp}_f${f}
+            extra=(--no-plate)
+        fi
+        if [ ! -f "$out/wall_seconds" ]; then
+            mkdir -p "$out"
+            python3 tools/plate_scene.py scenes/plate_channel.toml "$f" "$dx" "$amp" \
+                "${ROUND_TRIPS:-2}" "${where[@]}" "${extra[@]}" > "$out/input.toml"
+            start_s=$(date +%s.%N)
+            "$houle" run "$out/input.toml" --out "$out" --quiet
+            python3 -c "print(round($(date +%s.%N) - $start_s, 1))" > "$out/wall_seconds"
+        fi
+    done
 done
 mkdir -p docs/img
 python3 tools/plate_reflection.py "$houle" validation/plate/${prefix}dx${dx}_a${amp}_f*/ \

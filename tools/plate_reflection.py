@@ -7,6 +7,12 @@ over the same window against the theory's heave force for the measured incident 
 
     tools/plate_reflection.py HOULE DIR... [--png FILE] [--json FILE]
 
+Where the empty channel of a run was run too (scripts/plate_validation.sh with EMPTY=1:
+the directory empty_<name> beside <name>), its own ratio of the downstream to the upstream
+incident height (the channel's decay between the arrays, tau) calibrates |T|: T / tau,
+the transmission of the plate alone; the empty channel's reflection (the damping zone's)
+is given too.
+
 Prints a markdown table. The PNG (matplotlib, if installed) draws the theory's curve over
 0.6-2.0 Hz and each run's points.
 """
@@ -67,7 +73,15 @@ def run(houle, d):
     fy = harmonic(f"{d}/probes.csv", "F_y", f, *window)
     heave = math.hypot(*th["heave"]) * RHO * G * hi / 2
     wall = open(f"{d}/wall_seconds").read().strip() if os.path.exists(f"{d}/wall_seconds") else "?"
+    head, base = os.path.split(os.path.normpath(d))
+    empty = os.path.join(head, "empty_" + base)
+    tau = r_empty = None
+    if os.path.exists(f"{empty}/analysis.json"):
+        e = json.load(open(f"{empty}/analysis.json"))
+        tau = e["T"]["incident_height"] / e["R"]["incident_height"]
+        r_empty = e["R"]["reflection_coefficient"]
     return {
+        "tau_empty": tau, "R_empty": r_empty,
         "dir": d, "frequency": f, "dx": dx, "amplitude": amp, "window": window,
         "R_envelope": a["R"]["reflection_coefficient"], "R_mansard_funke": a["R_mf"]["reflection_coefficient"],
         "T": a["T"]["incident_height"] / hi, "incident_height": hi,
@@ -90,13 +104,17 @@ def main():
     houle, dirs = args[0], args[1:]
     rows = [run(houle, d) for d in dirs]
     print("| f (Hz) | depth/dx | paddle a (mm) | H_i (mm) | R envelope | R Mansard-Funke | R theory | "
-          "envelope − theory | T | T theory | R² + T² | F_y (N/m) | F_y theory (N/m) | wall (s) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "envelope − theory | T | T theory | R² + T² | empty channel: tau, R | T / tau | "
+          "F_y (N/m) | F_y theory (N/m) | wall (s) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['frequency']} | {0.2 / r['dx']:.0f} | {r['amplitude'] * 1e3:.2f} | "
               f"{r['incident_height'] * 1e3:.2f} | {r['R_envelope']:.3f} | {r['R_mansard_funke']:.3f} | "
               f"{r['R_theory']:.3f} | {r['R_envelope'] - r['R_theory']:+.3f} | {r['T']:.3f} | "
-              f"{r['T_theory']:.3f} | {r['R_envelope'] ** 2 + r['T'] ** 2:.3f} | {r['force_y']:.2f} | "
+              f"{r['T_theory']:.3f} | {r['R_envelope'] ** 2 + r['T'] ** 2:.3f} | "
+              + (f"{r['tau_empty']:.3f}, {r['R_empty']:.3f} | {r['T'] / r['tau_empty']:.3f} | "
+                 if r["tau_empty"] else "| | ")
+              + f"{r['force_y']:.2f} | "
               f"{r['force_y_theory']:.2f} | {r['wall_seconds']} |")
     if jsn:
         json.dump(rows, open(jsn, "w"), indent=1)
