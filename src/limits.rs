@@ -305,6 +305,7 @@ pub fn warnings(scene: &Scene, end: f64) -> Vec<String> {
             num(n.cfl)
         ));
     }
+    w.extend(lattice_warnings(scene));
     let rows = end / scene.output.probe_interval;
     if rows > WARN_PROBE_ROWS {
         w.push(format!(
@@ -312,6 +313,66 @@ pub fn warnings(scene: &Scene, end: f64) -> Vec<String> {
             num(scene.output.probe_interval),
             num(end)
         ));
+    }
+    w
+}
+
+/// Geometry that does not fit the particle lattice (spacing dx, from each fluid box's min):
+/// a fluid box whose extent is not a whole number of dx (the lattice fills fewer rows: the
+/// water stands lower than the scene says), and a plate face inside a fluid box off the
+/// lattice's cell boundaries (the first fluid row stands between dx/2 and 3dx/2 from the
+/// face instead of dx/2: the plate acts thicker). Measured on the seed's plate at dx =
+/// 0.0070711: the depth 0.198 m instead of 0.2, the plate's faces 1.3 dx from the fluid
+/// (docs/VALIDATION.md, "Plates: the reflection curve").
+fn lattice_warnings(scene: &Scene) -> Vec<String> {
+    const AXES: [&str; 3] = ["x", "y", "z"];
+    let dx = scene.numerics.dx;
+    let off = |r: f64| (r - r.round()).abs();
+    let mut w = Vec::new();
+    for (i, b) in scene.fluid_box.iter().enumerate() {
+        for (a, (&lo, &hi)) in b.min.iter().zip(&b.max).enumerate() {
+            let r = (hi - lo) / dx;
+            if off(r) > 1e-6 {
+                let n = lattice_count(hi - lo, dx);
+                w.push(format!(
+                    "fluid_box {}: its extent along {} ({} m) is {r:.3} dx (numerics.dx = {}): \
+                     the lattice fills {n} rows, {} m",
+                    i + 1,
+                    AXES[a],
+                    num(hi - lo),
+                    num(dx),
+                    num((n * dx * 1e9).round() / 1e9)
+                ));
+            }
+        }
+    }
+    for p in &scene.plate {
+        for (a, (&lo, &hi)) in p.min.iter().zip(&p.max).enumerate() {
+            // the fluid lies below a min face and above a max face
+            for (c, above) in [(lo, false), (hi, true)] {
+                let inside = scene.fluid_box.iter().enumerate().find(|(_, b)| {
+                    b.min.len() > a && c > b.min[a] + 1e-9 * dx && c < b.max[a] - 1e-9 * dx
+                });
+                let Some((i, b)) = inside else { continue };
+                let r = (c - b.min[a]) / dx;
+                if off(r) <= 0.01 {
+                    continue;
+                }
+                // rows at (j + 1/2) dx, none closer than dx/2 to the face at (k + f) dx
+                let f = r - r.floor();
+                let gap = if above { 1.5 - f } else { 0.5 + f };
+                w.push(format!(
+                    "plate {:?}: its face {} = {} is off the particle lattice of fluid_box {} \
+                     (numerics.dx = {}): the first fluid row beside it stands {gap:.2} dx from \
+                     the face instead of 0.5",
+                    p.name,
+                    AXES[a],
+                    num(c),
+                    i + 1,
+                    num(dx),
+                ));
+            }
+        }
     }
     w
 }
@@ -373,6 +434,37 @@ mod tests {
         assert_eq!(parse_size("0"), None);
         assert_eq!(parse_size("lots"), None);
         assert_eq!(parse_size("99999999999T"), None);
+    }
+
+    /// The seed's plate channel fits the lattice at dx = 0.005 (no warning) but not at
+    /// 0.0070711 (the depth and all four faces) nor, for the plate's ends, at 0.01.
+    #[test]
+    fn geometry_off_the_lattice_is_a_warning() {
+        let text = include_str!("../scenes/plate_channel.toml");
+        let at = |dx: &str| {
+            let t = text.replacen("\ndx = 0.005\n", &format!("\ndx = {dx}\n"), 1);
+            lattice_warnings(&Scene::from_toml_str(&t).unwrap())
+        };
+        assert!(at("0.005").is_empty(), "{:?}", at("0.005"));
+        let w = at("0.0070711");
+        assert_eq!(w.len(), 6, "{w:?}");
+        assert!(
+            w[1].contains("along y (0.2 m) is 28.284 dx") && w[1].contains("28 rows, 0.1979908 m"),
+            "{}",
+            w[1]
+        );
+        assert!(
+            w[4].contains("face y = 0.14") && w[4].contains("1.30 dx"),
+            "{}",
+            w[4]
+        );
+        let w = at("0.01");
+        assert_eq!(w.len(), 2, "{w:?}");
+        assert!(
+            w.iter()
+                .all(|m| m.contains("face x = ") && m.contains("1.00 dx")),
+            "{w:?}"
+        );
     }
 
     #[test]
