@@ -483,9 +483,11 @@ fn doubtful_waves_are_warned_about_before_the_run() {
     for want in ["Miche", "McCowan", "Madsen", "per wavelength"] {
         assert!(w.contains(want), "no {want} warning in:\n{w}");
     }
+    // dx = 0.0025 m: 5 particles per wave height, 370 per wavelength, and the depth and the
+    // channel whole numbers of dx (0.003 left the water 0.198 m deep: a lattice warning)
     let calm = channel(
         1.0,
-        0.003,
+        0.0025,
         1.0,
         "motion = \"regular\"\namplitude = 0.005\nfrequency = 1.224",
         "",
