@@ -578,3 +578,24 @@ fn plate_tank_is_bitwise_serial_on_2_and_3_ranks_with_a_slab_cutting_the_plate()
         assert_same(&serial, &m, &format!("plate tank, {ranks} ranks"));
     }
 }
+
+/// A stream along a plate in a periodic channel (scenes/plate_stream.toml): the slabs wrap
+/// round the periodic x and cut the plate (x = 0.38 .. 0.63); every particle's bits, dt and
+/// the probes, the plate's force included, are the serial run's after every 10th step.
+#[test]
+fn plate_stream_is_bitwise_serial_on_2_and_3_ranks_across_the_periodic_seam() {
+    let sc = Path::new(ROOT).join("scenes/plate_stream.toml");
+    let args = [
+        "--end-time",
+        "0.3",
+        "--probe-every",
+        "10",
+        "--rebalance",
+        "13",
+    ];
+    let serial = run(0, 1, &sc, "stream_serial.txt", &args);
+    for ranks in [2, 3] {
+        let m = run(ranks, 1, &sc, &format!("stream_{ranks}.txt"), &args);
+        assert_same(&serial, &m, &format!("plate stream, {ranks} ranks"));
+    }
+}

@@ -90,6 +90,15 @@ fn bad_plates_are_refused_naming_the_key_and_value() {
         let e = refused(&text);
         assert!(e.contains(needle), "{needle:?} not in {e:?}");
     }
+    // a plate within one kernel support (3 h = 0.0399 m) of a periodic face
+    let stream = stream_scene(1.0);
+    let near = stream.replace("min = [0.38, 0.14]", "min = [0.03, 0.14]");
+    assert!(near != stream);
+    let e = refused(&near);
+    assert!(
+        e.contains("plate[0] (plate)") && e.contains("periodic axis \"x\""),
+        "{e}"
+    );
     // overlapping plates
     let two =
         format!("{base}\n[[plate]]\nname = \"second\"\nmin = [0.5, 0.145]\nmax = [0.6, 0.16]\n");
@@ -396,4 +405,58 @@ plate = "wall"
     );
     // the water did reach the plate and push it
     assert!(x_max > 0.28 && f_max > 0.0, "x_max {x_max}, F_x {f_max}");
+}
+
+/// scenes/plate_stream.toml (a periodic channel, the water started at 0.1 m/s along the
+/// seed's plate) ending at `end` s, without snapshots.
+fn stream_scene(end: f64) -> String {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/plate_stream.toml"
+    ))
+    .unwrap();
+    text.replace("end_time = 8.0", &format!("end_time = {end}"))
+        .replace("vtk_interval = 0.5\n", "")
+}
+
+#[test]
+fn a_stream_along_a_plate_in_a_periodic_channel_keeps_out_of_it() {
+    // The stream crosses the periodic seam (0.1 m/s over 1 s) and passes the plate; no
+    // particle is lost, none ends inside the plate, every value stays finite. What the
+    // plate does to the stream is measured in docs/VALIDATION.md ("Plates: a steady stream
+    // along the plate"), not held here.
+    let scene = Scene::from_toml_str(&stream_scene(1.0)).unwrap();
+    let mut sim = Simulation::new(scene).unwrap();
+    let n = sim.positions().len() / 2;
+    let inside = |x: &[f64]| x[0] > 0.38 && x[0] < 0.63 && x[1] > 0.14 && x[1] < 0.15;
+    for k in 1..=10 {
+        sim.advance(0.1 * k as f64).unwrap();
+        let p = sim.positions();
+        assert_eq!(
+            p.len() / 2,
+            n,
+            "a particle was lost by {} s",
+            0.1 * k as f64
+        );
+        assert!(p.iter().all(|v| v.is_finite()));
+        assert!(
+            p.chunks(2).all(|x| x[0] >= 0.0 && x[0] < 1.0),
+            "outside the period"
+        );
+        let bad = p.chunks(2).filter(|x| inside(x)).count();
+        assert_eq!(
+            bad,
+            0,
+            "{bad} particles inside the plate at {} s",
+            0.1 * k as f64
+        );
+    }
+    let (f, _) = sim.plate_force("plate").unwrap();
+    assert!(f.iter().all(|v| v.is_finite()));
+    let v = sim.velocities();
+    assert!(v.iter().all(|v| v.is_finite()));
+    let mean_u = v.chunks(2).map(|u| u[0]).sum::<f64>() / n as f64;
+    println!("mean u after 1 s: {mean_u:.4} m/s (started at 0.1)");
+    // the stream still flows (nothing stops it but the plate)
+    assert!(mean_u > 0.05, "mean u {mean_u}");
 }

@@ -53,11 +53,30 @@ impl Scene {
                 self.plate[0].name
             ));
         }
-        if !t.periodic.is_empty() {
-            return err(format!(
-                "plate[0] ({}): plates cannot be combined with tank.periodic yet",
-                self.plate[0].name
-            ));
+        // a plate one kernel support from the faces of a periodic axis is never seen by a
+        // periodic image, nor are its nodes (within a support of it) or their mirror points
+        let support = self.support();
+        for a in &t.periodic {
+            let i = a.index();
+            for (k, p) in self.plate.iter().enumerate() {
+                let (Some(&lo), Some(&hi)) = (p.min.get(i), p.max.get(i)) else {
+                    continue;
+                };
+                let gap = (lo - t.min[i]).min(t.max[i] - hi);
+                if gap < support * (1.0 - 1e-9) {
+                    return err(format!(
+                        "plate[{k}] ({}): {}..{} m along the periodic axis \"{}\" comes {gap} m \
+                         from the tank's face; keep it at least one kernel support ({support} m \
+                         with numerics.dx = {}, h_over_dx = {}) from both periodic faces",
+                        p.name,
+                        lo,
+                        hi,
+                        a.as_str(),
+                        self.numerics.dx,
+                        self.numerics.h_over_dx
+                    ));
+                }
+            }
         }
         let tol = 1e-9
             * (1.0
