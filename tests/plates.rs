@@ -7,6 +7,7 @@
 //! 0.04 m/s by then (docs/VALIDATION.md "Plates"). The seed's plate channel, coarse, holds the
 //! band of |R| and |T| it reaches at depth/dx = 10. A vertical plate keeps the far side of a
 //! dam break dry.
+//! A stream along a plate in a periodic channel keeps out of it and crosses the seam.
 
 use houle::scene::Scene;
 use houle::simulation::Simulation;
