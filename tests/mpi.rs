@@ -563,20 +563,11 @@ position = [0.3, 0.07]
 /// the plate included, are the serial run's after every 10th step.
 #[test]
 fn plate_tank_is_bitwise_serial_on_2_and_3_ranks_with_a_slab_cutting_the_plate() {
-    let sc = Path::new(ROOT).join("tests/data/plate_still_tank.toml");
-    let args = [
-        "--end-time",
-        "0.3",
-        "--probe-every",
-        "10",
-        "--rebalance",
-        "13",
-    ];
-    let serial = run(0, 1, &sc, "plate_serial.txt", &args);
-    for ranks in [2, 3] {
-        let m = run(ranks, 1, &sc, &format!("plate_{ranks}.txt"), &args);
-        assert_same(&serial, &m, &format!("plate tank, {ranks} ranks"));
-    }
+    plate_scene_is_bitwise_serial_on_2_and_3_ranks(
+        "tests/data/plate_still_tank.toml",
+        "plate",
+        "plate tank",
+    );
 }
 
 /// A stream along a plate in a periodic channel (scenes/plate_stream.toml): the slabs wrap
@@ -584,7 +575,17 @@ fn plate_tank_is_bitwise_serial_on_2_and_3_ranks_with_a_slab_cutting_the_plate()
 /// the probes, the plate's force included, are the serial run's after every 10th step.
 #[test]
 fn plate_stream_is_bitwise_serial_on_2_and_3_ranks_across_the_periodic_seam() {
-    let sc = Path::new(ROOT).join("scenes/plate_stream.toml");
+    plate_scene_is_bitwise_serial_on_2_and_3_ranks(
+        "scenes/plate_stream.toml",
+        "stream",
+        "plate stream",
+    );
+}
+
+/// A plate scene over 0.3 s, rebalanced every 13 steps: every particle's bits, dt and the
+/// probes after every 10th step on 2 and 3 ranks are the serial run's.
+fn plate_scene_is_bitwise_serial_on_2_and_3_ranks(scene: &str, tag: &str, what: &str) {
+    let sc = Path::new(ROOT).join(scene);
     let args = [
         "--end-time",
         "0.3",
@@ -593,9 +594,9 @@ fn plate_stream_is_bitwise_serial_on_2_and_3_ranks_across_the_periodic_seam() {
         "--rebalance",
         "13",
     ];
-    let serial = run(0, 1, &sc, "stream_serial.txt", &args);
+    let serial = run(0, 1, &sc, &format!("{tag}_serial.txt"), &args);
     for ranks in [2, 3] {
-        let m = run(ranks, 1, &sc, &format!("stream_{ranks}.txt"), &args);
-        assert_same(&serial, &m, &format!("plate stream, {ranks} ranks"));
+        let m = run(ranks, 1, &sc, &format!("{tag}_{ranks}.txt"), &args);
+        assert_same(&serial, &m, &format!("{what}, {ranks} ranks"));
     }
 }
