@@ -211,9 +211,9 @@ fn a_still_tank_with_a_plate_stays_still_for_2_s() {
 /// periods after one round trip (7.35-12.25 s).
 /// Reference: linear theory (`houle plate-theory`), |R| = 0.741, |T| = 0.672; this
 /// resolution is far from it, and the test holds it to the band it reaches (a regression
-/// test, not a validation): measured |R| = 0.417 (envelope), 0.367 (Mansard & Funke),
-/// |T| = 0.394 (the seed's 5 m channel at this resolution: 0.396, 0.371, 0.355;
-/// docs/VALIDATION.md, "Plates: the reflection curve"). Bands: each of the three within
+/// test, not a validation): measured |R| = 0.386 (envelope), 0.378 (Mansard & Funke),
+/// |T| = 0.461 since the crossing fades out at a plate's silhouette (before: 0.417, 0.367,
+/// 0.394; docs/VALIDATION.md, "Plates: the line of sight leaving a plate's end"). Bands: each of the three within
 /// 0.05 of its value, R² + T² < 1. And over the run: no particle lost, none inside the
 /// plate, every value finite.
 #[test]
@@ -326,12 +326,12 @@ fn the_seed_plate_reflects_in_the_band_of_its_coarse_resolution() {
     let kr_mf = field("R_mf", "reflection_coefficient");
     let kt = field("T", "incident_height") / field("R", "incident_height");
     println!("|R| envelope {kr:.3}, Mansard-Funke {kr_mf:.3}, |T| {kt:.3}");
-    assert!((kr - 0.417).abs() < 0.05, "|R| = {kr}");
+    assert!((kr - 0.386).abs() < 0.05, "|R| = {kr}");
     assert!(
-        (kr_mf - 0.367).abs() < 0.05,
+        (kr_mf - 0.378).abs() < 0.05,
         "|R| (Mansard-Funke) = {kr_mf}"
     );
-    assert!((kt - 0.394).abs() < 0.05, "|T| = {kt}");
+    assert!((kt - 0.461).abs() < 0.05, "|T| = {kt}");
     assert!(kr * kr + kt * kt < 1.0);
 }
 

@@ -210,9 +210,12 @@ impl<const D: usize> PlateBox<D> {
     /// corners on each side, and the box lies between p and q. A segment that cuts a
     /// corner (in through a face, out through the next) does not cross: fluid sees fluid
     /// around a plate's end, as around the corner of a solid body. Smoothed with the
-    /// corners' distances from the line, d1 ≤ d2 ≤ d3 ≤ d4: S(−d2 / band) S(d3 / band),
-    /// continuous in p and q (a corner passing the line moves the split between 2|2
-    /// and 1|3 smoothly).
+    /// corners' signed distances from the line, d1 ≤ d2 ≤ d3 ≤ d4:
+    /// S(−d2 / band) S(d3 / band) E(−d1) E(d4), continuous in p and q: a corner passing
+    /// the line moves the split between 2|2 and 1|3 smoothly, and E(d) = S(2d / band − 1),
+    /// zero at d = 0, takes the crossing to zero as the line leaves the box's silhouette
+    /// (without it a line sliding off a thin plate's end, its two end corners within the
+    /// band of each other, dropped from about 1/2 to 0: `a_line_of_sight_leaving_the_plate_fades_out`).
     fn crossing(&self, p: &Vect<D>, q: &Vect<D>, band: f64) -> f64 {
         // a segment beside the box along an axis does not reach it (the clip below says
         // the same, at more cost: most pairs near a plate are of this kind)
@@ -246,7 +249,10 @@ impl<const D: usize> PlateBox<D> {
         let n = Vect::<D>::from_fn(|k, _| if k == 0 { -d[1] } else { d[0] }) / l2.sqrt();
         let mut c: [f64; 4] = std::array::from_fn(|c| (self.corner(c) - p).dot(&n));
         c.sort_by(f64::total_cmp);
-        smoothstep(-c[1] / band) * smoothstep(c[2] / band)
+        // E: to zero as the line leaves the silhouette (c0 or c3 -> 0), where the clip
+        // above stops seeing it
+        let edge = |d: f64| smoothstep(2.0 * d / band - 1.0);
+        smoothstep(-c[1] / band) * smoothstep(c[2] / band) * edge(-c[0]) * edge(c[3])
     }
 
     /// The point of the box nearest x.
@@ -599,6 +605,40 @@ mod tests {
             let w = seen(0.001 * k as f64);
             assert!(w >= last, "{k}: {w} < {last}");
             last = w;
+        }
+    }
+
+    /// A line of sight sliding off a plate's end never jumps: steep pairs beside the end
+    /// face of a plate one dx thick, whose two end corners pass the line within the band
+    /// of each other (the crossing once fell from about 0.5 to 0 where the line left the
+    /// plate's silhouette: an impulse on the pair, proportional to the pressure, each time
+    /// it happened, and particle-scale noise at the plate's ends in still water).
+    #[test]
+    fn a_line_of_sight_leaving_the_plate_fades_out() {
+        let dx = 0.02;
+        let p = Plates::new(
+            vec![PlateBox {
+                min: [1.0, 0.0],
+                max: [2.0, dx],
+            }],
+            0.3,
+            dx,
+        );
+        for tilt in [0.0, 0.002, -0.003, 0.006] {
+            let seen = |e: f64| p.weight(&v(1.0 + e, 0.05), 1, &v(1.0 + e + tilt, -0.03), 1);
+            assert_eq!(seen(-0.03), 1.0);
+            assert_eq!(seen(0.03), 0.0);
+            let step = 1e-5;
+            let mut last = seen(-0.03);
+            for k in 1..=6000 {
+                let w = seen(-0.03 + step * k as f64);
+                assert!(
+                    (w - last).abs() < 0.01,
+                    "tilt {tilt}, e = {}: {last} -> {w}",
+                    step * k as f64 - 0.03
+                );
+                last = w;
+            }
         }
     }
 
