@@ -203,6 +203,45 @@ fn a_still_tank_with_a_plate_stays_still_for_2_s() {
     );
 }
 
+/// A plate one dx thick in water at rest at a uniform pressure, nothing else
+/// (scenes/plate_box.toml: periodic along x and y, no gravity, no free surface), with the
+/// pressure level raised to fluid.background_pressure = 6000 Pa: an exact equilibrium, and a
+/// sound plate condition keeps it. Measured over 0.5 s: the largest |p − p_b| within 2 dx
+/// of the plate is below 1 Pa and the largest speed below 1e-6 m/s. Before the crossing
+/// faded out at the plate's silhouette (`Plates::crossing`) the pairs sliding past the
+/// plate's ends took impulses proportional to the pressure, and this test measured 855 Pa
+/// and 0.34 m/s (docs/VALIDATION.md, "Plates: the line of sight leaving a plate's end").
+/// Bounds: 10 Pa, 1e-4 m/s.
+#[test]
+fn a_thin_plate_in_water_at_rest_under_a_high_uniform_pressure_stays_at_rest() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/plate_box.toml"
+    ))
+    .unwrap()
+    .replace(
+        "background_pressure = 600.0",
+        "background_pressure = 6000.0",
+    )
+    .replace("end_time = 1.5", "end_time = 0.5");
+    let mut sim = Simulation::new(Scene::from_toml_str(&text).unwrap()).unwrap();
+    let (mut worst_p, mut worst_v) = (0.0f64, 0.0f64);
+    for k in 1..=5 {
+        sim.advance(0.1 * k as f64).unwrap();
+        let (x, v, p) = (sim.positions(), sim.velocities(), sim.pressures());
+        for i in 0..p.len() {
+            let (px, py) = (x[2 * i], x[2 * i + 1]);
+            if px > 0.36 && px < 0.65 && py > 0.17 && py < 0.22 {
+                worst_p = worst_p.max((p[i] - 6000.0).abs());
+            }
+            worst_v = worst_v.max(v[2 * i].hypot(v[2 * i + 1]));
+        }
+    }
+    println!("over 0.5 s: |p - p_b| near the plate {worst_p:.3e} Pa, speed {worst_v:.3e} m/s");
+    assert!(worst_p < 10.0, "|p - p_b| = {worst_p} Pa near the plate");
+    assert!(worst_v < 1e-4, "a particle moved at {worst_v} m/s");
+}
+
 /// The seed's plate channel (scenes/plate_channel.toml at 1.224 Hz) shortened and coarsened
 /// for CI by tools/plate_scene.py (`1.224 0.02 0.005 1 --lead 1.0 --length 3.0`): the plate
 /// 1.0 m from the piston (the round trips that fill the plate-paddle reflection in take

@@ -7,7 +7,9 @@ from hydrostatic within two particle spacings of the plate, against the stream's
 pressure rho U^2 / 2.
 
 Usage: python3 tools/plate_stream.py DIR
-(DIR/scene.toml, DIR/particles_*.vtk as `houle run` writes them). Python 3.11, no packages.
+(DIR/scene.toml, DIR/particles_*.vtk as `houle run` writes them). The hydrostatic pressure
+includes fluid.background_pressure (scenes/plate_box.toml: no gravity, p_b alone). Python 3.11,
+no packages.
 """
 import glob
 import sys
@@ -47,6 +49,7 @@ def main():
     (x0, y0), (x1, y1) = plate["min"], plate["max"]
     fluid = scene.get("fluid", {})
     rho0 = fluid.get("rest_density", 1000.0)
+    pb = fluid.get("background_pressure", 0.0)
     g = -fluid.get("gravity", [0.0, -9.81])[1]
     surface = max(b["max"][1] for b in scene["fluid_box"])
     dx = scene["numerics"]["dx"]
@@ -64,10 +67,11 @@ def main():
         t, p, v, pr = read(f)
         over = [u[0] for x, u in zip(p, v) if x0 < x[0] < x1 and y1 < x[1] < surface]
         under = [u[0] for x, u in zip(p, v) if x0 < x[0] < x1 and y0 - gap < x[1] < y0]
-        near = [abs(q - rho0 * g * (surface - x[1])) for x, q in zip(p, pr)
+        near = [abs(q - pb - rho0 * g * (surface - x[1])) for x, q in zip(p, pr)
                 if x0 - 2 * dx < x[0] < x1 + 2 * dx and y0 - 2 * dx < x[1] < y1 + 2 * dx]
         print(f"| {t:.2f} | {1000 * mean([u[0] for u in v]):.1f} | {1000 * mean(over):.1f} | "
               f"{1000 * mean(under):.1f} | {max(near, default=0.0):.0f} |")
 
 
-main()
+if __name__ == "__main__":
+    main()
