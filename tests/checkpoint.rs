@@ -380,10 +380,11 @@ fn the_loader_survives_a_fuzz() {
 /// before the save and stepped after the load), with a damping zone and an in-run
 /// reflection analysis whose window spans the save: 0 → T equals 0 → T/2, save, load,
 /// T/2 → T bit for bit, the analysis included (the piston's place follows from the time;
-/// the host's paddle and the analysis' samples are in the checkpoint).
+/// the host's paddle and the analysis' samples are in the checkpoint); and an absorbing
+/// paddle saved while its correction is under way (its samples and correction are in the
+/// checkpoint).
 #[test]
 fn the_wave_channel_restarts_bit_for_bit() {
-    const T: f64 = 0.8;
     let regular = std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/wave_channel_regular.toml"
@@ -404,7 +405,16 @@ fn the_wave_channel_restarts_bit_for_bit() {
             "motion = \"host\"",
         )
         .replace("[damping]", "[damping]\nx_start = 1.2");
-    for (name, text) in [("regular", regular), ("host", host)] {
+    // sampling from 0.63 s, the first estimate at 1.3 s: saved at 1.6 s
+    let absorbing = regular.replace(
+        "amplitude = 0.004\nfrequency = 1.5",
+        "amplitude = 0.004\nfrequency = 1.5\nabsorption = true\nramp = 0.1",
+    );
+    for (name, text, span) in [
+        ("regular", regular, 0.8),
+        ("host", host, 0.8),
+        ("absorbing", absorbing, 3.2),
+    ] {
         let is_host = name == "host";
         let d = dir(&format!("wave_{name}"));
         // the host's paddle: a slow push, set before each step
@@ -421,11 +431,11 @@ fn the_wave_channel_restarts_bit_for_bit() {
         };
         let mut straight = Simulation::from_toml_str(&text).unwrap();
         let mut first = Simulation::from_toml_str(&text).unwrap();
-        step_to(&mut straight, T / 2.0);
-        step_to(&mut first, T / 2.0);
+        step_to(&mut straight, span / 2.0);
+        step_to(&mut first, span / 2.0);
         if is_host {
             // set before the save, stepped after the load
-            let (x, u) = paddle(T / 2.0);
+            let (x, u) = paddle(span / 2.0);
             straight.set_wavemaker(x, u).unwrap();
             first.set_wavemaker(x, u).unwrap();
         }
@@ -443,7 +453,7 @@ fn the_wave_channel_restarts_bit_for_bit() {
             resumed.step().unwrap();
         }
         for k in 1..=6 {
-            let t = T / 2.0 + k as f64 * T / 12.0;
+            let t = span / 2.0 + k as f64 * span / 12.0;
             step_to(&mut straight, t);
             step_to(&mut resumed, t);
             let (a, b) = (straight.probe_values(), resumed.probe_values());
@@ -465,7 +475,11 @@ fn the_wave_channel_restarts_bit_for_bit() {
         assert_eq!(ra, rb, "{name}: the analysis differs");
         assert!(ra.samples > 20, "{} samples", ra.samples);
         let c = Checkpoint::decode(&fa, "a").unwrap();
-        assert_eq!(c.wavemaker.is_some(), is_host);
+        assert_eq!(c.wavemaker.is_some(), name != "regular");
+        if name == "absorbing" {
+            let w = c.wavemaker.as_ref().unwrap();
+            assert!(w[0] != 0.0 && w[5] == 20.0, "{:?}", &w[..6]);
+        }
         assert!(!c.analyses.is_empty());
         let _ = std::fs::remove_dir_all(&d);
     }

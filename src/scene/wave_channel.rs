@@ -23,6 +23,18 @@ pub enum MotionKind {
     Host,
 }
 
+impl MotionKind {
+    /// The key's value as a scene writes it.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            MotionKind::Regular => "regular",
+            MotionKind::Irregular => "irregular",
+            MotionKind::File => "file",
+            MotionKind::Host => "host",
+        }
+    }
+}
+
 /// Wave spectra for `motion = "irregular"`.
 #[derive(Debug, Clone, Copy, Deserialize, Serialize, PartialEq, Eq)]
 #[serde(rename_all = "lowercase")]
@@ -84,6 +96,10 @@ pub struct WavemakerSpec {
     /// File: the CSV (time, displacement [, velocity]), relative to the scene file.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub path: Option<String>,
+    /// Regular: active absorption of the waves coming back to the paddle
+    /// (wavemaker::absorption).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub absorption: bool,
 }
 
 fn default_order() -> u32 {
@@ -161,6 +177,14 @@ impl WavemakerSpec {
             || s.max_frequency.is_some();
         let regular_keys =
             s.amplitude.is_some() || s.wave_height.is_some() || s.frequency.is_some();
+        if s.absorption && s.motion != MotionKind::Regular {
+            return err(format!(
+                "wavemaker.absorption = true with motion = \"{}\": the absorber separates the \
+                 returning wave at the paddle's one frequency, so it needs motion = \"regular\" \
+                 (irregular, file and host paddles are not absorbed; use a [damping] zone)",
+                s.motion.as_str()
+            ));
+        }
         match s.motion {
             MotionKind::Regular => {
                 let m = "regular";

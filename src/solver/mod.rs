@@ -596,6 +596,7 @@ impl<const D: usize> Solver<D> {
                 self.rebalance();
             }
         }
+        self.absorb(dt);
         if !self.recorders.is_empty() {
             self.record_analyses();
         }

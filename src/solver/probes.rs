@@ -70,6 +70,42 @@ impl<const D: usize> Solver<D> {
         values
     }
 
+    /// The free-surface elevations above the tank's bottom at the abscissae `xs`, as the
+    /// `elevation` probe reads them (collective).
+    pub(super) fn elevations(&self, xs: &[f64]) -> Vec<f64> {
+        let parallel = self.comm.size() > 1;
+        if parallel && !self.halo_of_s.get() {
+            self.refresh_halo(&self.s);
+            self.halo_of_s.set(true);
+        }
+        let mut nb = self.nb.borrow_mut();
+        self.build_neighborhood(&self.s, &mut nb);
+        let halo = self.halo.borrow();
+        let up = D - 1;
+        let me = self.comm.rank();
+        let mut values: Vec<f64> = xs
+            .iter()
+            .map(|&x| {
+                if parallel && self.slabs.owner(x) != me {
+                    return f64::NEG_INFINITY;
+                }
+                let pt = Vect::<D>::from_fn(|k, _| if k == 0 { x } else { 0.0 });
+                probe::elevation(
+                    &nb,
+                    &self.kernel,
+                    self.s.x.iter().chain(&halo.x),
+                    &pt,
+                    self.scene.tank.min[up],
+                    self.scene.numerics.dx,
+                )
+            })
+            .collect();
+        if parallel {
+            self.comm.max_f64(&mut values);
+        }
+        values
+    }
+
     /// Index of the probe column called `name`.
     pub fn probe_index(&self, name: &str) -> Option<usize> {
         self.columns.iter().position(|c| c.name == name)

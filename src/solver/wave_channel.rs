@@ -16,6 +16,26 @@ impl<const D: usize> Solver<D> {
         self.wavemaker.as_ref().map(|w| w.rest)
     }
 
+    /// After a step of `dt`: an absorbing paddle samples its gauges when due (collective)
+    /// and relaxes its correction (wavemaker::absorption).
+    pub(super) fn absorb(&mut self, dt: f64) {
+        let Some(w) = self.wavemaker.as_ref() else {
+            return;
+        };
+        let Some(a) = w.absorber.as_ref() else {
+            return;
+        };
+        let sample = a.due(self.time).then(|| a.x.map(|x| w.rest + x));
+        if let Some(xs) = sample {
+            let eta = self.elevations(&xs);
+            let a = self.wavemaker.as_mut().and_then(|w| w.absorber.as_mut());
+            a.expect("checked")
+                .record(self.time, [eta[0], eta[1], eta[2]]);
+        }
+        let a = self.wavemaker.as_mut().and_then(|w| w.absorber.as_mut());
+        a.expect("checked").relax(dt);
+    }
+
     /// Sets the host-driven paddle for the next step: at `displacement` from rest now,
     /// moving at `velocity` through the step (collective: every rank must give the same
     /// values; on a refusal nothing changes on any rank).

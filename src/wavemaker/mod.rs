@@ -18,13 +18,17 @@
 //!   piston moves at U (X(t) = X_n + U (t − t_n)).
 //!
 //! The ramp r(t) = (1 − cos(π t / T))/2 for t < T, 1 after (T = `ramp`), with r' in U.
+//! A regular paddle may absorb the waves coming back to it (absorption.rs): its motion then
+//! adds the absorber's correction.
 
 use crate::analysis::waves;
 use crate::error::{HouleError, Result};
 use crate::scene::{MotionKind, Scene, WavemakerSpec};
 use std::f64::consts::PI;
 
+pub mod absorption;
 mod paddle_file;
+use absorption::Absorber;
 use paddle_file::interpolate;
 pub use paddle_file::{PaddleRows, read_paddle_file};
 
@@ -79,6 +83,8 @@ pub struct Wavemaker {
     last_host: (f64, f64),
     /// The target wave: (height, frequency) of a regular wave or (Hs, 1/Tp) of a sea.
     pub target: Option<(f64, f64)>,
+    /// Active absorption (regular paddles, `absorption = true`).
+    pub absorber: Option<Absorber>,
 }
 
 fn scene_err<T>(m: String) -> Result<T> {
@@ -186,7 +192,23 @@ impl Wavemaker {
             host: None,
             last_host: (0.0, 0.0),
             target,
+            absorber: None,
         };
+        if spec.absorption
+            && let Motion::Regular { a1, a2, omega } = w.motion
+        {
+            let a = Absorber::new(omega, a1, depth, g, a1.abs() + a2.abs(), w.ramp);
+            let last = rest + a.x[2];
+            if last >= scene.tank.max[0] {
+                return scene_err(format!(
+                    "wavemaker.absorption = true: the absorber's last gauge would stand at x = \
+                     {last:.4} m (one depth beyond the paddle's reach, then L/4), beyond the \
+                     tank's right end tank.max[0] = {}",
+                    scene.tank.max[0]
+                ));
+            }
+            w.absorber = Some(a);
+        }
         if let Some((h, f)) = target {
             let l = waves::wavelength(f, depth, g);
             let channel = scene.tank.max[0] - rest;
@@ -364,7 +386,8 @@ impl Wavemaker {
             }
         };
         let (r, dr) = self.ramp_at(t);
-        (r * x, dr * x + r * u)
+        let (xc, uc) = self.absorber.as_ref().map_or((0.0, 0.0), |a| a.motion(t));
+        (r * x + xc, dr * x + r * u + uc)
     }
 
     /// The largest excursions (behind rest, ahead of rest) of the motion (for an irregular
@@ -373,7 +396,7 @@ impl Wavemaker {
     pub fn max_excursion(&self) -> (f64, f64) {
         match &self.motion {
             Motion::Regular { a1, a2, .. } => {
-                let b = a1.abs() + a2.abs();
+                let b = a1.abs() + a2.abs() + self.absorber.as_ref().map_or(0.0, Absorber::reach);
                 (b, b)
             }
             Motion::Irregular {
@@ -454,8 +477,12 @@ impl Wavemaker {
 
     /// The state a checkpoint keeps, if any: for the host, the last displacement and
     /// velocity, then 1 and the paddle set for the next step (time, displacement,
-    /// velocity), or 0s. A prescribed motion is a function of time and keeps nothing.
+    /// velocity), or 0s; for an absorbing paddle, the absorber's (Absorber::to_words). A
+    /// prescribed motion is otherwise a function of time and keeps nothing.
     pub fn state(&self) -> Option<Vec<f64>> {
+        if let Some(a) = &self.absorber {
+            return Some(a.to_words());
+        }
         if !self.is_host() {
             return None;
         }
@@ -468,6 +495,9 @@ impl Wavemaker {
 
     /// Restores `state`.
     pub fn restore_state(&mut self, s: &[f64]) -> std::result::Result<(), String> {
+        if let Some(a) = self.absorber.as_mut() {
+            return a.restore(s);
+        }
         if !self.is_host() || s.len() != 6 {
             return Err(format!(
                 "a wavemaker state of {} words for a {} paddle",
