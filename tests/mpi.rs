@@ -437,6 +437,45 @@ fn wave_channel_is_bitwise_serial_on_2_and_3_ranks_with_rebalancing() {
     }
 }
 
+/// An absorbing paddle (wavemaker::absorption): its gauges are read collectively, so its
+/// correction, and with it the piston, is the same on every rank: the coarse channel with
+/// `absorption = true` (sampling from 0.63 s, correcting from 1.3 s) is bitwise serial on 2
+/// and 3 ranks with rebalancing.
+#[test]
+fn absorbing_wave_channel_is_bitwise_serial_on_2_and_3_ranks() {
+    let text =
+        std::fs::read_to_string(Path::new(ROOT).join("tests/data/wave_channel_regular.toml"))
+            .unwrap();
+    let sc = tmp("wave_absorbing.toml");
+    let text = text
+        .replace(
+            "[[probe]]",
+            "[damping]\n\n[[probe]]\nname = \"paddle\"\nkind = \"wavemaker\"\n\n[[probe]]",
+        )
+        .replace(
+            "frequency = 1.5",
+            "frequency = 1.5\nabsorption = true\nramp = 0.1",
+        );
+    std::fs::write(&sc, text).unwrap();
+    let args = [
+        "--end-time",
+        "2.5",
+        "--probe-every",
+        "10",
+        "--rebalance",
+        "13",
+    ];
+    let serial = run(0, 1, &sc, "wave_absorbing_serial.txt", &args);
+    for ranks in [2, 3] {
+        let m = run(ranks, 1, &sc, &format!("wave_absorbing_{ranks}.txt"), &args);
+        assert_same(
+            &serial,
+            &m,
+            &format!("absorbing wave channel, {ranks} ranks"),
+        );
+    }
+}
+
 /// The wave channel saved on 3 ranks (a damping zone, an in-run analysis spanning the save)
 /// and restarted on 1 and on 2 ends as the uninterrupted serial run: probes.csv and
 /// analysis.json byte for byte.

@@ -143,4 +143,17 @@ fn absorption_is_refused_where_it_cannot_work() {
     // room behind the paddle for twice its stroke
     let e = scene_error(&regular.replace("min = [-0.03, 0.0]", "min = [-0.008, 0.0]"));
     assert!(e.contains("tank.min[0]"), "{e}");
+    // a plate between the paddle and the absorber's gauges: warned about
+    let plate = regular.replace(
+        "[[probe]]",
+        "[[plate]]\nname = \"p\"\nmin = [0.3, 0.1]\nmax = [0.5, 0.12]\n\n[[probe]]",
+    );
+    let sim = Simulation::from_toml_str(&plate).unwrap();
+    assert!(
+        sim.warnings()
+            .iter()
+            .any(|w| w.contains("wavemaker.absorption: plate \"p\"")),
+        "{:?}",
+        sim.warnings()
+    );
 }

@@ -386,8 +386,13 @@ impl Wavemaker {
             }
         };
         let (r, dr) = self.ramp_at(t);
-        let (xc, uc) = self.absorber.as_ref().map_or((0.0, 0.0), |a| a.motion(t));
-        (r * x + xc, dr * x + r * u + uc)
+        match &self.absorber {
+            None => (r * x, dr * x + r * u),
+            Some(a) => {
+                let (xc, uc) = a.motion(t);
+                (r * x + xc, dr * x + r * u + uc)
+            }
+        }
     }
 
     /// The largest excursions (behind rest, ahead of rest) of the motion (for an irregular
@@ -536,9 +541,21 @@ impl Wavemaker {
     /// Valid but doubtful waves (docs/SCENE.md, "[wavemaker]"): breaking by Miche
     /// (H/L > 0.142 tanh kd) or McCowan (H/d > 0.78), Madsen's second-order paddle past its
     /// limit (H L²/d³ >= 8π²/3), fewer than 4 particles per wave height or 100 per
-    /// wavelength; a paddle file that ends before `end`.
+    /// wavelength; a paddle file that ends before `end`; a plate between an absorbing
+    /// paddle and its gauges.
     pub fn warnings(&self, scene: &Scene, end: f64) -> Vec<String> {
         let mut w = Vec::new();
+        if let Some(a) = &self.absorber {
+            let last = self.rest + a.x[2];
+            for p in scene.plate.iter().filter(|p| p.min[0] < last) {
+                w.push(format!(
+                    "wavemaker.absorption: plate {:?} (from x = {} m) stands before the \
+                     absorber's last gauge (x = {last:.4} m): the gauges must see the paddle's \
+                     wave and the returning one only; move the plate farther from the paddle",
+                    p.name, p.min[0]
+                ));
+            }
+        }
         let d = self.depth;
         let dx = scene.numerics.dx;
         if let Some((h, f)) = self.target {
