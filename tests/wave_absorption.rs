@@ -9,8 +9,8 @@
 //! from 3.3 s (the paddle's wave has passed the gauges, the wall's reflection is not back
 //! before 7.4 s); late: four periods from 16 s (two round trips later). A rigid paddle
 //! re-reflects the returning wave (R_p near 1); an absorbing one lets it out (R_p near 0).
-//! Measured (docs/VALIDATION.md, "Wave channel", active absorption): 0.094 with
-//! `absorption = true`, 1.21 without. Asserted: below 0.15 (what depth/dx = 10 reaches with
+//! Measured (docs/VALIDATION.md, "Wave channel", active absorption): 0.119 with
+//! `absorption = true`, 1.156 without. Asserted: below 0.15 (what depth/dx = 10 reaches with
 //! a margin; the 10 % is shown at depth/dx = 20 in docs/VALIDATION.md) and above
 //! 0.5; the paddle within its stroke (|X| ≤ 2a: a of its own, at most a of correction).
 
