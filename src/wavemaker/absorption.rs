@@ -265,7 +265,7 @@ mod tests {
             .map(|i| a.motion(p * i as f64 / n as f64).0.abs())
             .fold(0.0, f64::max);
         assert!(
-            peak <= a.reach() * (1.0 + 1e-12) && a.reach() == 0.005,
+            peak <= a.reach() * (1.0 + 1e-12) && (a.reach() - 0.005).abs() < 1e-15,
             "{peak}"
         );
     }
