@@ -11,6 +11,8 @@
 //! steady profile's L2 norm) during the transient and within 2 % at steady state; the
 //! velocity extrapolated to each wall within 1 % of U0 (u_max) of the wall's velocity.
 
+mod common;
+
 use houle::Simulation;
 use houle::analysis::viscous_flows::{couette, poiseuille};
 
@@ -212,13 +214,6 @@ max = [1.0, 1.0]
     assert!(sim.positions().iter().all(|c| (0.0..1.0).contains(c)));
 }
 
-fn scene_err(text: &str) -> String {
-    match Simulation::from_toml_str(text) {
-        Ok(_) => panic!("accepted:\n{text}"),
-        Err(e) => e.to_string(),
-    }
-}
-
 #[test]
 fn bad_viscous_input_names_the_key_and_the_value() {
     let base = channel(
@@ -323,7 +318,7 @@ fn bad_viscous_input_names_the_key_and_the_value() {
             Simulation::from_toml_str(&text).unwrap();
             continue;
         }
-        let e = scene_err(&text);
+        let e = common::refusal(&text);
         assert!(e.contains(want), "{to}:\n  got  {e}\n  want {want}");
     }
     // a periodic axis shorter than two kernel supports
@@ -333,10 +328,10 @@ fn bad_viscous_input_names_the_key_and_the_value() {
         &format!("max = [{}, {L}]", 4.0 * dx),
     );
     assert!(short != base);
-    let e = scene_err(&short);
+    let e = common::refusal(&short);
     assert!(e.contains("is shorter than two kernel supports"), "{e}");
     // a moving face that is slip
-    let e = scene_err(&base.replace(
+    let e = common::refusal(&base.replace(
         "wall_condition = \"no_slip\"",
         "wall_condition = { bottom = \"no_slip\" }",
     ));
@@ -428,9 +423,9 @@ fn shifting_is_checked_and_warned_near_a_free_surface() {
             &format!("integrator = \"rk2\"\n{s}"),
         )
     };
-    let e = scene_err(&with("shifting = { coefficient = -1.0 }"));
+    let e = common::refusal(&with("shifting = { coefficient = -1.0 }"));
     assert!(e.contains("numerics.shifting.coefficient = -1"), "{e}");
-    let e = scene_err(&with("shifting = { a = 1.0 }"));
+    let e = common::refusal(&with("shifting = { a = 1.0 }"));
     assert!(e.contains("unknown field `a`"), "{e}");
     // closed channel: no warning; with the top wall removed, the open top is named
     let sim = Simulation::from_toml_str(&with("shifting = { coefficient = 2.0 }")).unwrap();

@@ -14,6 +14,8 @@
 //! a margin; the 10 % is shown at depth/dx = 20 in docs/VALIDATION.md) and above
 //! 0.5; the paddle within its stroke (|X| ≤ 2a: a of its own, at most a of correction).
 
+mod common;
+
 use houle::Simulation;
 
 const F: f64 = 1.224;
@@ -108,13 +110,6 @@ fn a_rigid_paddle_re_reflects_it() {
     assert!(reach <= A * (1.0 + 1e-12), "{reach}");
 }
 
-fn scene_error(text: &str) -> String {
-    match Simulation::from_toml_str(text) {
-        Ok(_) => panic!("accepted:\n{text}"),
-        Err(e) => e.to_string(),
-    }
-}
-
 /// The absorber needs the paddle's one frequency and room for its gauges.
 #[test]
 fn absorption_is_refused_where_it_cannot_work() {
@@ -124,7 +119,7 @@ fn absorption_is_refused_where_it_cannot_work() {
         "significant_height = 0.02\nspectrum = \"jonswap\"\npeak_period = 0.8\nduration = 20.0",
     );
     let irregular = irregular.replace("motion = \"regular\"", "motion = \"irregular\"");
-    let e = scene_error(&irregular);
+    let e = common::refusal(&irregular);
     assert!(
         e.contains("wavemaker.absorption = true") && e.contains("irregular"),
         "{e}"
@@ -135,13 +130,13 @@ fn absorption_is_refused_where_it_cannot_work() {
         .replace("max = [3.0, 0.4]", "max = [0.2, 0.4]")
         .replace("max = [3.0, 0.2]", "max = [0.2, 0.2]")
         .replace(&format!("frequency = {F}"), "frequency = 3.0");
-    let e = scene_error(&short);
+    let e = common::refusal(&short);
     assert!(
         e.contains("wavemaker.absorption = true") && e.contains("gauge"),
         "{e}"
     );
     // room behind the paddle for twice its stroke
-    let e = scene_error(&regular.replace("min = [-0.03, 0.0]", "min = [-0.008, 0.0]"));
+    let e = common::refusal(&regular.replace("min = [-0.03, 0.0]", "min = [-0.008, 0.0]"));
     assert!(e.contains("tank.min[0]"), "{e}");
     // a plate between the paddle and the absorber's gauges: warned about
     let plate = regular.replace(

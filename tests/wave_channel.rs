@@ -3,6 +3,8 @@
 //! (no particle behind it), the host-driven paddle and its refusals, a paddle file, the
 //! damping zone's keys, and bad input naming the key and the value.
 
+mod common;
+
 use houle::Simulation;
 use houle::analysis::{reflection, waves};
 use std::f64::consts::PI;
@@ -36,13 +38,6 @@ max = [{length}, 0.2]
 {extra}
 "#
     )
-}
-
-fn scene_error(text: &str) -> String {
-    match Simulation::from_toml_str(text) {
-        Ok(_) => panic!("accepted:\n{text}"),
-        Err(e) => e.to_string(),
-    }
 }
 
 /// Must show 1 at a coarse resolution (depth/dx = 20, 1.3 particles per wave height): the
@@ -301,7 +296,7 @@ fn a_paddle_file_is_read_interpolated_and_its_errors_named() {
     std::fs::write(&scene_path, scene("paddle.csv")).unwrap();
     assert!(Simulation::from_file(&scene_path).is_ok());
     // errors name the key, the file and the line
-    let e = scene_error(&scene("/nonexistent/paddle.csv"));
+    let e = common::refusal(&scene("/nonexistent/paddle.csv"));
     assert!(
         e.contains("wavemaker.path") && e.contains("cannot read"),
         "{e}"
@@ -315,7 +310,7 @@ fn a_paddle_file_is_read_interpolated_and_its_errors_named() {
         ("0,0\n1,inf\n", "finite"),
     ] {
         std::fs::write(&file, body).unwrap();
-        let e = scene_error(&scene(file.to_str().unwrap()));
+        let e = common::refusal(&scene(file.to_str().unwrap()));
         assert!(
             e.contains("wavemaker.path") && e.contains(want),
             "{body:?}: {e}"
@@ -462,7 +457,7 @@ fn bad_wave_channels_are_refused_naming_the_key_and_value() {
         ),
     ];
     for (text, want) in cases {
-        let e = scene_error(&text);
+        let e = common::refusal(&text);
         assert!(e.contains(want), "want {want:?} in: {e}");
     }
 }
@@ -673,7 +668,7 @@ fn an_in_run_reflection_analysis_matches_houle_reflect() {
         ),
     ] {
         let bad = text.replace(from, to);
-        let e = scene_error(&bad);
+        let e = common::refusal(&bad);
         assert!(e.contains(want), "{to}: {e}");
     }
     std::fs::remove_dir_all(&dir).ok();

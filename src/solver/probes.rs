@@ -3,19 +3,90 @@
 
 use super::Solver;
 use crate::neighbors::Vect;
+use crate::parallel::Halo;
 use crate::probe;
 use crate::scene::ProbeKind;
+use crate::terms::Neighborhood;
 
 impl<const D: usize> Solver<D> {
     /// Values of the scene's probe columns (Scene::probe_columns) at the current time.
     pub fn probe_values(&self) -> Vec<f64> {
-        let parallel = self.comm.size() > 1;
         let needs_nb = self
             .scene
             .probe
             .iter()
             .any(|p| !matches!(p.kind, ProbeKind::Front | ProbeKind::Wavemaker));
         let with_force = self.columns.iter().any(|c| c.kind == ProbeKind::Force);
+        self.collective(needs_nb, |nb, halo, owned| {
+            let loads = if with_force {
+                self.plate_loads(nb)
+            } else {
+                Vec::new()
+            };
+            self.columns
+                .iter()
+                .map(|c| {
+                    let pt = Vect::<D>::from_fn(|k, _| c.point[k]);
+                    if c.kind == ProbeKind::Force {
+                        // the same value on every rank: the maximum keeps it
+                        return c.plate.map_or(0.0, |k| loads[k][c.component]);
+                    }
+                    let global = matches!(c.kind, ProbeKind::Front | ProbeKind::Wavemaker);
+                    if !global && !owned(pt[0]) {
+                        return f64::NEG_INFINITY;
+                    }
+                    match c.kind {
+                        ProbeKind::Pressure => probe::pressure(nb, &self.kernel, &pt),
+                        ProbeKind::Force => unreachable!("answered above"),
+                        ProbeKind::Front => probe::front(&self.s.x),
+                        ProbeKind::Wavemaker => self.wavemaker_motion().map_or(0.0, |m| m.0),
+                        ProbeKind::Velocity => probe::velocity(nb, &self.kernel, &pt)[c.component],
+                        ProbeKind::Elevation => self.elevation_at(nb, halo, &pt),
+                    }
+                })
+                .collect()
+        })
+    }
+
+    /// The free-surface elevations above the tank's bottom at the abscissae `xs`, as the
+    /// `elevation` probe reads them (collective).
+    pub(super) fn elevations(&self, xs: &[f64]) -> Vec<f64> {
+        self.collective(true, |nb, halo, owned| {
+            xs.iter()
+                .map(|&x| {
+                    if !owned(x) {
+                        return f64::NEG_INFINITY;
+                    }
+                    let pt = Vect::<D>::from_fn(|k, _| if k == 0 { x } else { 0.0 });
+                    self.elevation_at(nb, halo, &pt)
+                })
+                .collect()
+        })
+    }
+
+    /// The `elevation` probe at `pt` on the current state.
+    fn elevation_at(&self, nb: &Neighborhood<D>, halo: &Halo<D>, pt: &Vect<D>) -> f64 {
+        probe::elevation(
+            nb,
+            &self.kernel,
+            self.s.x.iter().chain(&halo.x),
+            pt,
+            self.scene.tank.min[D - 1],
+            self.scene.numerics.dx,
+        )
+    }
+
+    /// Values computed by `local` on the current state, reduced by a maximum over the ranks
+    /// (collective). When `needs_nb`, the neighbourhood is built first (on several ranks after
+    /// the halo is refreshed). `local` gets the neighbourhood, the halo and `owned(x)`, true on
+    /// the rank owning abscissa x (on every rank when serial): that rank's halo holds every cell
+    /// around a point at x, and the other ranks give -inf for it.
+    fn collective(
+        &self,
+        needs_nb: bool,
+        local: impl FnOnce(&Neighborhood<D>, &Halo<D>, &dyn Fn(f64) -> bool) -> Vec<f64>,
+    ) -> Vec<f64> {
+        let parallel = self.comm.size() > 1;
         if parallel && needs_nb && !self.halo_of_s.get() {
             self.refresh_halo(&self.s);
             self.halo_of_s.set(true);
@@ -25,81 +96,9 @@ impl<const D: usize> Solver<D> {
             self.build_neighborhood(&self.s, &mut nb);
         }
         let halo = self.halo.borrow();
-        let loads = if with_force {
-            self.plate_loads(&nb)
-        } else {
-            Vec::new()
-        };
-        let up = D - 1;
         let me = self.comm.rank();
-        // on several ranks, the rank owning the probe's x computes a local value (its halo
-        // holds every cell around the probe); the others give -inf to the maximum below
-        let owned = |x0: f64| !parallel || self.slabs.owner(x0) == me;
-        let mut values: Vec<f64> = self
-            .columns
-            .iter()
-            .map(|c| {
-                let pt = Vect::<D>::from_fn(|k, _| c.point[k]);
-                if c.kind == ProbeKind::Force {
-                    // the same value on every rank: the maximum below keeps it
-                    return c.plate.map_or(0.0, |k| loads[k][c.component]);
-                }
-                if !matches!(c.kind, ProbeKind::Front | ProbeKind::Wavemaker) && !owned(pt[0]) {
-                    return f64::NEG_INFINITY;
-                }
-                match c.kind {
-                    ProbeKind::Pressure => probe::pressure(&nb, &self.kernel, &pt),
-                    ProbeKind::Force => unreachable!("answered above"),
-                    ProbeKind::Front => probe::front(&self.s.x),
-                    ProbeKind::Wavemaker => self.wavemaker_motion().map_or(0.0, |m| m.0),
-                    ProbeKind::Velocity => probe::velocity(&nb, &self.kernel, &pt)[c.component],
-                    ProbeKind::Elevation => probe::elevation(
-                        &nb,
-                        &self.kernel,
-                        self.s.x.iter().chain(&halo.x),
-                        &pt,
-                        self.scene.tank.min[up],
-                        self.scene.numerics.dx,
-                    ),
-                }
-            })
-            .collect();
-        if parallel {
-            self.comm.max_f64(&mut values);
-        }
-        values
-    }
-
-    /// The free-surface elevations above the tank's bottom at the abscissae `xs`, as the
-    /// `elevation` probe reads them (collective).
-    pub(super) fn elevations(&self, xs: &[f64]) -> Vec<f64> {
-        let parallel = self.comm.size() > 1;
-        if parallel && !self.halo_of_s.get() {
-            self.refresh_halo(&self.s);
-            self.halo_of_s.set(true);
-        }
-        let mut nb = self.nb.borrow_mut();
-        self.build_neighborhood(&self.s, &mut nb);
-        let halo = self.halo.borrow();
-        let up = D - 1;
-        let me = self.comm.rank();
-        let mut values: Vec<f64> = xs
-            .iter()
-            .map(|&x| {
-                if parallel && self.slabs.owner(x) != me {
-                    return f64::NEG_INFINITY;
-                }
-                let pt = Vect::<D>::from_fn(|k, _| if k == 0 { x } else { 0.0 });
-                probe::elevation(
-                    &nb,
-                    &self.kernel,
-                    self.s.x.iter().chain(&halo.x),
-                    &pt,
-                    self.scene.tank.min[up],
-                    self.scene.numerics.dx,
-                )
-            })
-            .collect();
+        let owned = |x: f64| !parallel || self.slabs.owner(x) == me;
+        let mut values = local(&nb, &halo, &owned);
         if parallel {
             self.comm.max_f64(&mut values);
         }
