@@ -595,8 +595,9 @@ houle_status houle_set_velocities(houle_sim *sim, const double *uv, int64_t len)
 houle_status houle_plate_force(const houle_sim *sim, const char *name, double *force, double *moment);
 
 /**
- * Writes the number of warnings of the simulation to `*n` (0 when there are none).
- * Not collective (every rank has the same warnings).
+ * Writes the number of warnings of the simulation to `*n` (0 when there are none): those
+ * found at creation, then those a step adds (the count only grows). Not collective (every
+ * rank has the same warnings).
  *
  * # Safety
  * `sim` is NULL or a live handle; `n` is NULL or writable.
@@ -675,8 +676,9 @@ houle_status houle_reflection(const houle_sim *sim, const char *name, double *kr
 houle_status houle_plate_force(const houle_sim *sim, const char *name, double *force, double *moment);
 
 /**
- * Writes the number of warnings of the simulation to `*n` (0 when there are none).
- * Not collective (every rank has the same warnings).
+ * Writes the number of warnings of the simulation to `*n` (0 when there are none): those
+ * found at creation, then those a step adds (the count only grows). Not collective (every
+ * rank has the same warnings).
  *
  * # Safety
  * `sim` is NULL or a live handle; `n` is NULL or writable.

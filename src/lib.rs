@@ -11,6 +11,7 @@ pub mod checkpoint;
 pub mod damping;
 pub mod eos;
 pub mod error;
+pub mod guardrails;
 pub mod kernel;
 pub mod limits;
 #[cfg(feature = "mpi")]

@@ -6,8 +6,9 @@ use super::ffi::{Failure, boundary, copy_to_buffer, out_ptr, write_out};
 use super::{houle_sim, houle_status, sim_ref};
 use std::ffi::c_char;
 
-/// Writes the number of warnings of the simulation to `*n` (0 when there are none).
-/// Not collective (every rank has the same warnings).
+/// Writes the number of warnings of the simulation to `*n` (0 when there are none): those
+/// found at creation, then those a step adds (the count only grows). Not collective (every
+/// rank has the same warnings).
 ///
 /// # Safety
 /// `sim` is NULL or a live handle; `n` is NULL or writable.

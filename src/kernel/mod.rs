@@ -278,6 +278,58 @@ mod tests {
         }
     }
 
+    /// Worst |Σ W V − 1| and |Σ (x_j − x_i)_0 ∂_0 W V − 1| over lattice offsets 0, 0.3 and
+    /// 0.5 dx, 2D and 3D, at h = `tenths` / 10 dx.
+    fn lattice_errors(kind: KernelKind, tenths: u32) -> (f64, f64) {
+        let dx = 0.01;
+        let mut worst = (0.0f64, 0.0f64);
+        for dim in [2, 3] {
+            let k = Kernel::new(kind, tenths as f64 / 10.0 * dx, dim);
+            let vol = dx.powi(dim as i32);
+            for offset in [0.0, 0.5, 0.3] {
+                let (mut sum, mut m) = (0.0, 0.0);
+                for p in lattice(dim, &k, dx, offset) {
+                    let r = (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt();
+                    sum += k.w(r) * vol;
+                    m += -p[0] * k.grad_factor(r) * p[0] * vol;
+                }
+                worst.0 = worst.0.max((sum - 1.0f64).abs());
+                worst.1 = worst.1.max((m - 1.0f64).abs());
+            }
+        }
+        worst
+    }
+
+    /// The h/dx range the guardrail calls tested (guardrails::tested_h_over_dx): from its
+    /// lower end to its upper, every tenth keeps the lattice sums within the bounds the
+    /// tests above assert at 1.33 dx (Gaussian 2e-4 and 2e-3; polynomial 1.5e-2 and 4e-2),
+    /// and a tenth below the lower end does not. Measured lower ends: Gaussian 1.1 (at 1.0
+    /// the sum is off by 5.0e-4), Wendland 1.3 (1.2: 1.8e-2), cubic 0.9 (0.8: 4.0e-2).
+    #[test]
+    fn h_over_dx_ranges_keep_the_lattice_sums() {
+        for kind in KINDS {
+            let (lo, hi) = crate::guardrails::tested_h_over_dx(kind);
+            let (lo, hi) = ((lo * 10.0).round() as u32, (hi * 10.0).round() as u32);
+            let bounds = match kind {
+                KernelKind::Gaussian => (2e-4, 2e-3),
+                _ => (1.5e-2, 4e-2),
+            };
+            for t in lo..=hi {
+                let e = lattice_errors(kind, t);
+                assert!(
+                    e.0 < bounds.0 && e.1 < bounds.1,
+                    "{kind:?} h/dx {t}/10: {e:?}"
+                );
+            }
+            let e = lattice_errors(kind, lo - 1);
+            assert!(
+                e.0 >= bounds.0 || e.1 >= bounds.1,
+                "{kind:?} h/dx {}/10: {e:?}",
+                lo - 1
+            );
+        }
+    }
+
     #[test]
     fn kernels_vanish_at_support() {
         for dim in [2, 3] {

@@ -159,6 +159,9 @@ pub struct Numerics {
     /// Particle shifting (Lind et al. 2012), for flows without a free surface.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shifting: Option<Shifting>,
+    /// Warnings (limits.rs, guardrails.rs) are errors.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub strict: bool,
 }
 
 /// `numerics.shifting`: δr = −A h U dt ∇C after each step.

@@ -191,6 +191,13 @@ impl<const D: usize> Solver<D> {
         if let Some(w) = &wavemaker {
             warnings.extend(w.warnings(&scene, scene.end_time));
         }
+        warnings.extend(crate::guardrails::warnings(&scene));
+        if scene.numerics.strict && !warnings.is_empty() {
+            return Err(HouleError::Scene(format!(
+                "numerics.strict = true: {}",
+                warnings.join("; ")
+            )));
+        }
         let (kernel, pp, force, dt_visc) = Self::pair_terms(&scene);
         let support = kernel.support();
         let (viscous, delta, laminar) = (pp.alpha > 0.0, pp.delta, pp.nu > 0.0);
@@ -273,6 +280,7 @@ impl<const D: usize> Solver<D> {
             failed: None,
             dt_visc,
             warnings,
+            density_guard_armed: true,
             columns: scene.probe_columns(),
             scene,
             wavemaker,

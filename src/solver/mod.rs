@@ -14,6 +14,7 @@ mod analyses;
 mod build;
 mod checkpoint;
 mod decomposition;
+mod health;
 mod integrate;
 mod plates;
 mod probes;
@@ -116,8 +117,11 @@ pub struct Solver<const D: usize> {
     verlet_prev_valid: bool,
     failed: Option<HouleError>,
     dt_visc: f64,
-    /// Valid but doubtful values of the scene (limits::warnings), found at creation.
+    /// Valid but doubtful values of the scene (limits::warnings, guardrails::warnings),
+    /// found at creation, and the guardrails measured while stepping.
     warnings: Vec<String>,
+    /// Whether the density-variation guardrail (health.rs) has yet to fire.
+    density_guard_armed: bool,
     /// The probes' columns (Scene::probe_columns).
     columns: Vec<crate::scene::ProbeColumn>,
     /// The piston wavemaker and the absorbing zone, when the scene has them.
@@ -408,62 +412,6 @@ impl<const D: usize> Solver<D> {
              state kept",
             self.time
         ))
-    }
-
-    /// Checks the work state; the error says when and where.
-    fn check(&self, t_new: f64) -> Result<()> {
-        let rho0 = self.pp.eos.rho0;
-        let lim = self.scene.numerics.density_drift_limit;
-        let w = &self.w;
-        let bad = (0..w.len())
-            .into_par_iter()
-            .with_min_len(MIN_LEN)
-            .find_first(|&i| {
-                let finite = w.rho[i].is_finite()
-                    && w.x[i].iter().all(|c| c.is_finite())
-                    && w.v[i].iter().all(|c| c.is_finite());
-                !finite || (w.rho[i] / rho0 - 1.0).abs() > lim
-            });
-        let local = if bad.is_some() { 1.0 } else { 0.0 };
-        if self.comm.max(local) == 0.0 {
-            return Ok(());
-        }
-        let msg = match bad {
-            Some(i) => {
-                let what = if w.rho[i].is_finite()
-                    && w.x[i].iter().chain(w.v[i].iter()).all(|c| c.is_finite())
-                {
-                    format!(
-                        "density {:.6} kg/m³ is {:.2} % from rest (limit numerics.density_drift_limit = {} %)",
-                        w.rho[i],
-                        100.0 * (w.rho[i] / rho0 - 1.0),
-                        100.0 * lim
-                    )
-                } else {
-                    format!(
-                        "non-finite state (x = {:?}, u = {:?}, rho = {})",
-                        w.x[i].as_slice(),
-                        w.v[i].as_slice(),
-                        w.rho[i]
-                    )
-                };
-                format!(
-                    "step {} from t = {:.6} s to t = {:.6} s: particle {} at {:?}: {what}; state kept at t = {:.6} s",
-                    self.stats.steps + 1,
-                    self.time,
-                    t_new,
-                    self.ids[i] >> GHOST_BITS,
-                    self.s.x[i].as_slice(),
-                    self.time
-                )
-            }
-            None => format!(
-                "step {} from t = {:.6} s: another rank's particle failed the check; state kept",
-                self.stats.steps + 1,
-                self.time
-            ),
-        };
-        Err(HouleError::Unstable(msg))
     }
 
     /// One adaptive step.

@@ -1,0 +1,185 @@
+//! Accuracy guardrails: settings that are valid but outside what the validations measured
+//! to give an accurate answer (docs/SCENE.md, "Limits"). They give warnings, never change
+//! the physics, and with `numerics.strict = true` they are errors. limits.rs holds what
+//! protects the host (memory, a clock that moves); this file, what protects the answer.
+
+use crate::scene::{IntegratorKind, KernelKind, ProbeKind, Scene};
+
+/// Fewer particles than this across a fluid box's depth (along gravity) is below the
+/// coarsest resolution any validation ran at: the wave channel and the seed's plate at
+/// depth/dx = 10 (docs/VALIDATION.md).
+pub const MIN_PARTICLES_DEPTH: f64 = 10.0;
+
+/// A step warns when more than `DENSITY_FRACTION` of the fluid particles have
+/// |ρ/ρ0 − 1| above `DENSITY_VARIATION`: the weakly compressible model assumes density
+/// variations of about 1 % (c0 ≥ 10 max |u|, Δρ/ρ0 ≈ (|u|/c0)², Monaghan 1994). Counting
+/// a fraction of the particles, not the largest, keeps a few particles squeezed at an
+/// impact (10–50 % at the dam break's wall) from warning on a flow that is otherwise sound.
+pub const DENSITY_VARIATION: f64 = 0.01;
+/// See `DENSITY_VARIATION`.
+pub const DENSITY_FRACTION: f64 = 0.01;
+
+/// The h/dx range in which a kernel's lattice sums were measured within the unit tests'
+/// bounds (src/kernel/mod.rs, `h_over_dx_ranges_keep_the_lattice_sums`): below the lower
+/// end the kernel no longer integrates to one on the particle lattice (nor reproduces a
+/// linear field's gradient); above the upper end nothing was measured, and the cost grows
+/// as (h/dx)^dim.
+pub fn tested_h_over_dx(kind: KernelKind) -> (f64, f64) {
+    match kind {
+        KernelKind::Gaussian => (1.1, 2.5),
+        KernelKind::Wendland => (1.3, 2.5),
+        KernelKind::Cubic => (0.9, 2.5),
+    }
+}
+
+/// The largest `numerics.cfl` at which an integrator ran the seed's dam break stably
+/// through its impact (dx = 0.024, to 1 s; scripts/cfl_limits.sh, docs/VALIDATION.md, "CFL
+/// limits"): Verlet fails at 0.4 and runs at 0.35; RK2, RK4 and the symplectic scheme ran
+/// at every CFL up to the accepted maximum 1, their surge front at 0.4 s within 0.03 % of
+/// the run at CFL 0.05.
+pub fn cfl_limit(kind: IntegratorKind) -> f64 {
+    match kind {
+        IntegratorKind::Rk2 | IntegratorKind::Rk4 | IntegratorKind::Symplectic => 1.0,
+        IntegratorKind::Verlet => 0.35,
+    }
+}
+
+/// The guardrails checked when a simulation is created.
+pub fn warnings(scene: &Scene) -> Vec<String> {
+    let mut w = Vec::new();
+    let n = &scene.numerics;
+    let lim = cfl_limit(n.integrator);
+    if n.cfl > lim {
+        w.push(format!(
+            "numerics.cfl = {}: above the measured stability limit {lim} of integrator \
+             \"{}\" (scripts/cfl_limits.sh)",
+            n.cfl,
+            integrator_name(n.integrator)
+        ));
+    }
+    let (lo, hi) = tested_h_over_dx(n.kernel);
+    if n.h_over_dx < lo || n.h_over_dx > hi {
+        w.push(format!(
+            "numerics.h_over_dx = {}: outside the range [{lo}, {hi}] tested for kernel \
+             \"{}\"",
+            n.h_over_dx,
+            kernel_name(n.kernel)
+        ));
+    }
+    w.extend(depth_warnings(scene));
+    w.extend(probe_warnings(scene));
+    w
+}
+
+/// The warning of a step whose density varies too much: `fraction` of the fluid particles
+/// beyond `DENSITY_VARIATION` at time `t`.
+pub fn density_warning(scene: &Scene, t: f64, fraction: f64) -> String {
+    let c0 = match scene.fluid.sound_speed {
+        Some(c) => format!("fluid.sound_speed = {c} m/s"),
+        None => format!(
+            "fluid.sound_speed_factor = {} (c0 = {:.4} m/s)",
+            scene.fluid.sound_speed_factor,
+            scene.sound_speed()
+        ),
+    };
+    format!(
+        "at t = {t:.6} s, {:.2} % of the fluid particles have |ρ/ρ0 − 1| above {} % (more \
+         than {} %): the sound speed {c0} is too small for the flow (Δρ/ρ0 ≈ (|u|/c0)²); \
+         raise it",
+        100.0 * fraction,
+        100.0 * DENSITY_VARIATION,
+        100.0 * DENSITY_FRACTION,
+    )
+}
+
+/// Fluid boxes with fewer than MIN_PARTICLES_DEPTH particles across their depth.
+fn depth_warnings(scene: &Scene) -> Vec<String> {
+    let g = &scene.fluid.gravity;
+    // the axis gravity acts along (the largest component); none without gravity
+    let Some(axis) = (0..g.len())
+        .filter(|&k| g[k] != 0.0)
+        .max_by(|&a, &b| g[a].abs().total_cmp(&g[b].abs()))
+    else {
+        return Vec::new();
+    };
+    let dx = scene.numerics.dx;
+    let names = ["x", "y", "z"];
+    scene
+        .fluid_box
+        .iter()
+        .enumerate()
+        .filter_map(|(b, fb)| {
+            let across = (fb.max[axis] - fb.min[axis]) / dx;
+            (across < MIN_PARTICLES_DEPTH).then(|| {
+                format!(
+                    "fluid_box[{b}]: {across:.1} particles across its depth along {} \
+                     (numerics.dx = {dx}); fewer than {MIN_PARTICLES_DEPTH} is below every \
+                     validated resolution",
+                    names[axis]
+                )
+            })
+        })
+        .collect()
+}
+
+/// Probes at points where no fluid will ever be: more than a kernel support outside the
+/// tank, or inside a plate deeper than a kernel support. They read 0 throughout.
+fn probe_warnings(scene: &Scene) -> Vec<String> {
+    let d = scene.dim;
+    let s = crate::kernel::Kernel::new(
+        scene.numerics.kernel,
+        scene.numerics.h_over_dx * scene.numerics.dx,
+        d,
+    )
+    .support();
+    let t = &scene.tank;
+    let mut w = Vec::new();
+    for (k, p) in scene.probe.iter().enumerate() {
+        let Some(pos) = &p.position else { continue };
+        // a 3D elevation probe names the horizontal point only
+        let axes = match p.kind {
+            ProbeKind::Pressure | ProbeKind::Velocity => d,
+            ProbeKind::Elevation => d - 1,
+            _ => continue,
+        };
+        let outside = (0..axes).any(|a| pos[a] < t.min[a] - s || pos[a] > t.max[a] + s);
+        if outside {
+            w.push(format!(
+                "probe[{k}] ({}): position {pos:?} lies more than a kernel support ({s:.4e} m) \
+                 outside the tank {:?}..{:?}; no fluid will ever be there (it reads 0)",
+                p.name, t.min, t.max
+            ));
+            continue;
+        }
+        if axes == d
+            && let Some(pl) = scene
+                .plate
+                .iter()
+                .find(|pl| (0..d).all(|a| pos[a] > pl.min[a] + s && pos[a] < pl.max[a] - s))
+        {
+            w.push(format!(
+                "probe[{k}] ({}): position {pos:?} lies inside plate {:?} deeper than a kernel \
+                 support ({s:.4e} m); no fluid will ever be there (it reads 0)",
+                p.name, pl.name
+            ));
+        }
+    }
+    w
+}
+
+fn integrator_name(k: IntegratorKind) -> &'static str {
+    match k {
+        IntegratorKind::Rk2 => "rk2",
+        IntegratorKind::Rk4 => "rk4",
+        IntegratorKind::Symplectic => "symplectic",
+        IntegratorKind::Verlet => "verlet",
+    }
+}
+
+fn kernel_name(k: KernelKind) -> &'static str {
+    match k {
+        KernelKind::Gaussian => "gaussian",
+        KernelKind::Wendland => "wendland",
+        KernelKind::Cubic => "cubic",
+    }
+}
