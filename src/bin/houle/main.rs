@@ -226,6 +226,31 @@ fn write_warnings(sim: &Simulation, dir: &Path) -> Result<(), String> {
         .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
+/// Prints the warnings that stepping added since the first `seen` (the guardrails measured
+/// while stepping) and appends them to DIR/warnings.txt (rank 0; every rank has the same).
+fn new_warnings(sim: &Simulation, dir: &Path, seen: &mut usize) -> Result<(), String> {
+    let warnings = sim.warnings();
+    if warnings.len() <= *seen {
+        return Ok(());
+    }
+    let fresh = &warnings[*seen..];
+    *seen = warnings.len();
+    if sim.rank().0 != 0 {
+        return Ok(());
+    }
+    for w in fresh {
+        eprintln!("houle: warning: {w}");
+    }
+    let path = dir.join("warnings.txt");
+    let text: String = fresh.iter().map(|w| format!("{w}\n")).collect();
+    std::fs::OpenOptions::new()
+        .append(true)
+        .create(true)
+        .open(&path)
+        .and_then(|mut f| f.write_all(text.as_bytes()))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
 /// When the next row, particle snapshot and checkpoint are due.
 struct Schedule {
     interval: f64,
@@ -408,9 +433,13 @@ fn step_to_end(
     );
     let started = Instant::now();
     let mut plan = Schedule::new(sim, end, args.checkpoint_interval);
+    let mut seen = sim.warnings().len();
     loop {
         let (t, last) = plan.next_row();
-        sim.advance(t).map_err(|e| e.to_string())?;
+        let stepped = sim.advance(t).map_err(|e| e.to_string());
+        let wrote = new_warnings(sim, &args.out, &mut seen);
+        agree(host, wrote, || "rank 0 could not write warnings.txt".into())?;
+        stepped?;
         // collective: every rank samples, rank 0 writes
         let values = sim.probe_values();
         let wrote = probes.as_deref_mut().map_or(Ok(()), |p| p.row(sim, values));
