@@ -67,7 +67,29 @@ pub fn warnings(scene: &Scene) -> Vec<String> {
         ));
     }
     w.extend(depth_warnings(scene));
+    w.extend(overlap_warnings(scene));
     w.extend(probe_warnings(scene));
+    w
+}
+
+/// Fluid boxes that overlap: the overlap is filled twice (twice the mass there; where the
+/// two lattices coincide, two particles at each point, which then move as one).
+fn overlap_warnings(scene: &Scene) -> Vec<String> {
+    let b = &scene.fluid_box;
+    let mut w = Vec::new();
+    for j in 0..b.len() {
+        for i in 0..j {
+            let overlap = (0..scene.dim)
+                .all(|k| b[i].min[k].max(b[j].min[k]) < b[i].max[k].min(b[j].max[k]));
+            if overlap {
+                w.push(format!(
+                    "fluid_box[{j}] overlaps fluid_box[{i}]: the overlap is filled twice (twice \
+                     the mass there; where the two lattices coincide, two particles at each \
+                     point, moving as one)"
+                ));
+            }
+        }
+    }
     w
 }
 

@@ -1,0 +1,437 @@
+//! Stability at the extremes of the parameter space (issue 15). Each case states what the
+//! solver must do: stay stable with a bounded error (the bound is given, with what was
+//! measured), or stop with a clear error (a status, a message, the last good state kept) —
+//! never a panic, a NaN in an output, or a particle outside the tank. The long variant (a
+//! still tank for 100 s) is scripts/extremes_long.sh (docs/VALIDATION.md, "Extremes").
+
+mod common;
+
+use houle::{HouleError, Simulation};
+
+const G: f64 = 9.81;
+
+/// scenes/hydrostatic.toml (still water 0.5 m deep in a 0.5 m tank, dx = 0.02, 625
+/// particles) with each `(from, to)` replaced.
+fn hydrostatic(changes: &[(&str, &str)]) -> String {
+    let mut text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/hydrostatic.toml"
+    ))
+    .unwrap();
+    for (from, to) in changes {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    text
+}
+
+/// The seed's dam break (scenes/dam_break.toml) at dx = 0.024 (1250 particles), probes every
+/// 0.05 s, with each `(from, to)` replaced.
+fn dam_break(changes: &[(&str, &str)]) -> String {
+    let mut text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/dam_break.toml"
+    ))
+    .unwrap()
+    .replace("dx = 0.012", "dx = 0.024")
+    .replace("probe_interval = 0.001", "probe_interval = 0.05");
+    for (from, to) in changes {
+        assert!(text.contains(from), "{from}");
+        text = text.replacen(from, to, 1);
+    }
+    text
+}
+
+/// Every output of the simulation is finite and every particle inside the tank.
+fn sound(sim: &Simulation, what: &str) {
+    let s = sim.scene();
+    let d = s.dim;
+    let x = sim.positions();
+    for (i, p) in x.chunks(d).enumerate() {
+        for k in 0..d {
+            assert!(
+                p[k].is_finite() && p[k] >= s.tank.min[k] && p[k] <= s.tank.max[k],
+                "{what}: particle {i} at {p:?} outside the tank"
+            );
+        }
+    }
+    for v in sim
+        .velocities()
+        .iter()
+        .chain(&sim.densities())
+        .chain(&sim.pressures())
+        .chain(&sim.probe_values())
+    {
+        assert!(v.is_finite(), "{what}: a non-finite output");
+    }
+}
+
+/// Positions sorted by particle id (the arrays are in cell order).
+fn by_id(sim: &Simulation) -> Vec<Vec<f64>> {
+    let d = sim.dim();
+    let mut v: Vec<(u64, Vec<f64>)> = sim
+        .ids()
+        .into_iter()
+        .zip(sim.positions().chunks(d).map(|c| c.to_vec()))
+        .collect();
+    v.sort_by_key(|p| p.0);
+    v.into_iter().map(|p| p.1).collect()
+}
+
+fn probe(sim: &Simulation, name: &str) -> f64 {
+    sim.probe_values()[sim.probe_index(name).unwrap()]
+}
+
+/// Each integrator at and past its measured CFL limit (guardrails::cfl_limit, from
+/// scripts/cfl_limits.sh) on the dam break to 0.3 s (the surge in flight). At the limit: the
+/// run reaches 0.3 s, the front within 0.5 % of the integrator's own run at CFL 0.05
+/// (measured: within 0.03 %). Past it: Verlet at CFL 0.5 stops with HOULE_ERR_UNSTABLE naming
+/// the step and the particle, the state kept at the last good step, further steps refused;
+/// past 1 the scene is refused.
+#[test]
+fn each_integrator_at_and_past_its_cfl_limit() {
+    for (integ, limit) in [
+        ("rk2", 1.0),
+        ("rk4", 1.0),
+        ("symplectic", 1.0),
+        ("verlet", 0.35),
+    ] {
+        let front = |cfl: f64| {
+            let text = dam_break(&[
+                ("integrator = \"rk2\"", &format!("integrator = \"{integ}\"")),
+                ("cfl = 0.2", &format!("cfl = {cfl}")),
+            ]);
+            let mut sim = Simulation::from_toml_str(&text).unwrap();
+            sim.advance(0.3).unwrap();
+            sound(&sim, integ);
+            probe(&sim, "front")
+        };
+        let (reference, at) = (front(0.05), front(limit));
+        let rel = (at - reference).abs() / reference;
+        println!("{integ}: front at 0.3 s {at:.5} m at CFL {limit}, {rel:.2e} from CFL 0.05");
+        assert!(
+            rel < 5e-3,
+            "{integ} at CFL {limit}: front {at} vs {reference}"
+        );
+    }
+    let text = dam_break(&[
+        ("integrator = \"rk2\"", "integrator = \"verlet\""),
+        ("cfl = 0.2", "cfl = 0.5"),
+    ]);
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    let e = sim.advance(0.3).unwrap_err();
+    assert!(matches!(e, HouleError::Unstable(_)), "{e}");
+    let m = e.to_string();
+    assert!(m.contains("particle") && m.contains("state kept"), "{m}");
+    assert!(sim.time() < 0.3 && sim.has_failed());
+    sound(&sim, "verlet past its limit");
+    assert!(sim.step().is_err());
+    let e = common::refusal(&dam_break(&[("cfl = 0.2", "cfl = 1.5")]));
+    assert!(e.contains("numerics.cfl"), "{e}");
+}
+
+/// c0 from sound_speed_factor 3 (far below the usual 10) and 40 (far above): the still tank
+/// stays still for 1 s. Bounds: the bottom pressure within 6 % (factor 3; measured +4.45 %:
+/// c0 = 9.4 m/s compresses the bottom by 5.7 %) and 2 % (factor 40; measured +0.27 %) of ρ g H = 4905 Pa, max |u| below
+/// 2 % of sqrt(g H) (measured 0.92 % and 1.8e-4 %). Factor 3 warns (the density guardrail: 80 % of
+/// the particles beyond 1 %); factor 40 does not.
+#[test]
+fn sound_speed_factor_3_and_40_keep_still_water_still() {
+    for (factor, bound, warns) in [("3.0", 0.06, true), ("40.0", 0.02, false)] {
+        let text = hydrostatic(&[(
+            "sound_speed_factor = 10.0",
+            &format!("sound_speed_factor = {factor}"),
+        )]);
+        let mut sim = Simulation::from_toml_str(&text).unwrap();
+        sim.advance(1.0).unwrap();
+        sound(&sim, factor);
+        let p = probe(&sim, "p_bottom");
+        let umax = sim
+            .velocities()
+            .chunks(2)
+            .map(|v| v[0].hypot(v[1]))
+            .fold(0.0, f64::max);
+        let scale = (G * 0.5f64).sqrt();
+        println!(
+            "factor {factor}: p_bottom {p:.1} Pa ({:+.3} %), max |u| {umax:.3e} m/s ({:.3e} sqrt(gH)), warnings {:?}",
+            100.0 * (p / 4905.0 - 1.0),
+            umax / scale,
+            sim.warnings()
+        );
+        assert!((p / 4905.0 - 1.0).abs() < bound, "factor {factor}: {p}");
+        assert!(umax < 0.02 * scale, "factor {factor}: {umax}");
+        assert_eq!(
+            sim.warnings()
+                .iter()
+                .any(|w| w.contains("too small for the flow")),
+            warns,
+            "factor {factor}: {:?}",
+            sim.warnings()
+        );
+    }
+}
+
+/// h/dx at the ends of its accepted range [0.5, 4], the still tank for 0.5 s; both warn
+/// (outside the Gaussian's tested [1.1, 2.5]). At 4 it stays still: the bottom pressure
+/// within 3 % of ρ g H (measured +1.75 %), max |u| below 1 % of sqrt(g H) (measured 0.29 %).
+/// At 0.5 (support 1.5 dx: 8 neighbours) it stays sound but is wrong — the bottom pressure
+/// 3.7 times ρ g H, max |u| 0.62 m/s —, which is what the guardrail warns of: asserted are
+/// only soundness and the warning.
+#[test]
+fn h_over_dx_at_the_ends_of_its_range() {
+    for hdx in ["0.5", "4.0"] {
+        let text = hydrostatic(&[("h_over_dx = 1.33", &format!("h_over_dx = {hdx}"))]);
+        let mut sim = Simulation::from_toml_str(&text).unwrap();
+        assert!(
+            sim.warnings()
+                .iter()
+                .any(|w| w.contains("numerics.h_over_dx")),
+            "{hdx}: {:?}",
+            sim.warnings()
+        );
+        sim.advance(0.5).unwrap();
+        sound(&sim, hdx);
+        let p = probe(&sim, "p_bottom");
+        let umax = sim
+            .velocities()
+            .chunks(2)
+            .map(|v| v[0].hypot(v[1]))
+            .fold(0.0, f64::max);
+        println!("h/dx {hdx}: p_bottom {p:.1} Pa, max |u| {umax:.3e} m/s");
+        if hdx == "4.0" {
+            assert!((p / 4905.0 - 1.0).abs() < 0.03, "{p}");
+            assert!(umax < 0.01 * (G * 0.5f64).sqrt(), "{umax}");
+        }
+    }
+}
+
+/// One particle: nothing to interact with, so it falls freely; RK2 integrates a constant
+/// acceleration exactly: y = y0 − g t²/2 to round-off (bound 1e-12 m; measured 4.6e-15 m
+/// after 0.5 s).
+#[test]
+fn a_single_particle_falls_freely() {
+    let text = hydrostatic(&[
+        ("max = [0.5, 0.8]", "max = [0.5, 3.0]"),
+        (
+            "[[fluid_box]]\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]",
+            "[[fluid_box]]\nmin = [0.24, 2.0]\nmax = [0.26, 2.02]",
+        ),
+    ]);
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    assert_eq!(sim.particle_count(), 1);
+    let y0 = sim.positions()[1];
+    sim.advance(0.5).unwrap();
+    let y = sim.positions()[1];
+    let exact = y0 - 0.5 * G * 0.25;
+    println!("single particle: y {y}, exact {exact}, {:.3e} m", y - exact);
+    assert!((y - exact).abs() < 1e-12);
+    sound(&sim, "one particle");
+}
+
+/// One column of particles (a fluid box one dx wide) standing in the open tank collapses
+/// sideways and stays sound for 0.5 s.
+#[test]
+fn a_single_column_collapses_soundly() {
+    let text = hydrostatic(&[(
+        "[[fluid_box]]\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]",
+        "[[fluid_box]]\nmin = [0.24, 0.0]\nmax = [0.26, 0.5]",
+    )]);
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    assert_eq!(sim.particle_count(), 25);
+    sim.advance(0.5).unwrap();
+    sound(&sim, "one column");
+}
+
+/// Two fluid boxes that overlap put two particles at each common lattice point (25 here):
+/// warned; the pairs at distance 0 give no NaN (∇W(0) = 0) and the tank stays sound for
+/// 0.1 s. A scene without fluid is refused, naming fluid_box.
+#[test]
+fn overlapping_fluid_boxes_and_no_fluid() {
+    let text = hydrostatic(&[(
+        "[[fluid_box]]\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]",
+        "[[fluid_box]]\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]\n\n[[fluid_box]]\nmin = [0.2, 0.2]\nmax = [0.3, 0.3]",
+    )]);
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    assert_eq!(sim.particle_count(), 625 + 25);
+    assert!(
+        sim.warnings()
+            .iter()
+            .any(|w| w.contains("fluid_box[1] overlaps fluid_box[0]")),
+        "{:?}",
+        sim.warnings()
+    );
+    sim.advance(0.1).unwrap();
+    sound(&sim, "overlap");
+    let text = hydrostatic(&[("[[fluid_box]]\nmin = [0.0, 0.0]\nmax = [0.5, 0.5]\n", "")]);
+    let e = common::refusal(&text);
+    assert!(e.contains("fluid_box"), "{e}");
+}
+
+/// The same tank 1e4 m from the origin: after 200 steps every particle within 1e-11 m of the
+/// centred tank's (coordinates near 1e4 round to 1e4 · 2^-52 = 1.8e-12 m; measured
+/// 8.7e-13 m), the clock within 1e-12 relative (measured 7.2e-14: dt follows max |u|).
+#[test]
+fn far_from_the_origin() {
+    let steps = 200;
+    let mut base = Simulation::from_toml_str(&hydrostatic(&[])).unwrap();
+    for _ in 0..steps {
+        base.step().unwrap();
+    }
+    let far = hydrostatic(&[
+        (
+            "min = [0.0, 0.0]\nmax = [0.5, 0.8]",
+            "min = [10000.0, 0.0]\nmax = [10000.5, 0.8]",
+        ),
+        (
+            "min = [0.0, 0.0]\nmax = [0.5, 0.5]",
+            "min = [10000.0, 0.0]\nmax = [10000.5, 0.5]",
+        ),
+        ("position = [0.25, 0.0]", "position = [10000.25, 0.0]"),
+        ("x = 0.25", "x = 10000.25"),
+    ]);
+    let mut sim = Simulation::from_toml_str(&far).unwrap();
+    for _ in 0..steps {
+        sim.step().unwrap();
+    }
+    sound(&sim, "far");
+    let (a, b) = (by_id(&base), by_id(&sim));
+    let dmax = a
+        .iter()
+        .zip(&b)
+        .map(|(p, q)| ((q[0] - 1e4) - p[0]).abs().max((q[1] - p[1]).abs()))
+        .fold(0.0, f64::max);
+    println!("far: max position difference {dmax:.3e} m");
+    assert!(dmax < 1e-11, "{dmax}");
+    assert!((sim.time() / base.time() - 1.0).abs() < 1e-12);
+}
+
+/// The still tank at dx = 1e-5 m: every length divided by 2000. Under Froude scaling (g
+/// fixed, c0 = 10 sqrt(2 g H), times by sqrt(2000)) it is the same scene: after the same 200
+/// steps the positions times 2000 equal the full-size tank's within 1e-12 m (measured
+/// 1.4e-15 m), and the clock is sqrt(2000) times shorter within 1e-14.
+#[test]
+fn a_tiny_tank_is_the_same_scene() {
+    let steps = 200;
+    let mut base = Simulation::from_toml_str(&hydrostatic(&[])).unwrap();
+    let tiny = hydrostatic(&[
+        ("reference_depth = 0.5", "reference_depth = 0.00025"),
+        ("[numerics]\ndx = 0.02", "[numerics]\ndx = 0.00001"),
+        (
+            "min = [0.0, 0.0]\nmax = [0.5, 0.8]",
+            "min = [0.0, 0.0]\nmax = [0.00025, 0.0004]",
+        ),
+        (
+            "min = [0.0, 0.0]\nmax = [0.5, 0.5]",
+            "min = [0.0, 0.0]\nmax = [0.00025, 0.00025]",
+        ),
+        ("position = [0.25, 0.0]", "position = [0.000125, 0.0]"),
+        ("x = 0.25", "x = 0.000125"),
+        ("probe_interval = 0.01", "probe_interval = 0.0002"),
+    ]);
+    let mut sim = Simulation::from_toml_str(&tiny).unwrap();
+    assert_eq!(sim.particle_count(), base.particle_count());
+    assert!(sim.warnings().is_empty(), "{:?}", sim.warnings());
+    for _ in 0..steps {
+        base.step().unwrap();
+        sim.step().unwrap();
+    }
+    sound(&sim, "tiny");
+    let (a, b) = (by_id(&base), by_id(&sim));
+    let dmax = a
+        .iter()
+        .zip(&b)
+        .map(|(p, q)| {
+            (q[0] * 2000.0 - p[0])
+                .abs()
+                .max((q[1] * 2000.0 - p[1]).abs())
+        })
+        .fold(0.0, f64::max);
+    let ratio = base.time() / sim.time();
+    println!("tiny: time ratio {ratio}, max scaled position difference {dmax:.3e} m");
+    assert!(dmax < 1e-12, "{dmax}");
+    assert!((ratio / 2000f64.sqrt() - 1.0).abs() < 1e-14, "{ratio}");
+}
+
+/// Zero gravity (c0 given): still water stays exactly still (max |u| = 0) for 0.5 s.
+/// Gravity along x, the water started hydrostatic along y in a closed tank: it surges
+/// against the right wall and stays sound for 0.5 s (the density guardrail warns at the
+/// impact: 1.1 % of the particles beyond 1 %).
+#[test]
+fn zero_gravity_and_gravity_along_x() {
+    let zero = hydrostatic(&[
+        (
+            "gravity = [0.0, -9.81]",
+            "gravity = [0.0, 0.0]\nsound_speed = 22.1",
+        ),
+        ("reference_depth = 0.5\n", ""),
+    ]);
+    let mut sim = Simulation::from_toml_str(&zero).unwrap();
+    sim.advance(0.5).unwrap();
+    sound(&sim, "zero gravity");
+    let umax = sim.velocities().iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert_eq!(umax, 0.0, "still water without gravity moved");
+    let along_x = hydrostatic(&[
+        ("gravity = [0.0, -9.81]", "gravity = [9.81, 0.0]"),
+        (
+            "walls = [\"left\", \"right\", \"bottom\"]",
+            "walls = [\"left\", \"right\", \"bottom\", \"top\"]",
+        ),
+    ]);
+    let mut sim = Simulation::from_toml_str(&along_x).unwrap();
+    sim.advance(0.5).unwrap();
+    sound(&sim, "gravity along x");
+}
+
+/// The dam break in tanks 2, 3.2196 (the seed's) and 6 m long: the surge at 0.3 s (before it
+/// reaches the nearest wall, at 2 m) does not depend on where the far wall is — bit for bit
+/// (measured: the same positions, the same front).
+#[test]
+fn the_dam_break_does_not_depend_on_the_tanks_length() {
+    let mut runs = Vec::new();
+    for len in ["2.0", "3.2196", "6.0"] {
+        let text = dam_break(&[("max = [3.2196, 1.8]", &format!("max = [{len}, 1.8]"))])
+            .replace("position = [3.2196,", &format!("position = [{len},"));
+        let mut sim = Simulation::from_toml_str(&text).unwrap();
+        sim.advance(0.3).unwrap();
+        sound(&sim, len);
+        runs.push((len, probe(&sim, "front"), by_id(&sim)));
+    }
+    for r in &runs[1..] {
+        assert_eq!(r.1, runs[0].1, "length {}", r.0);
+        assert!(r.2 == runs[0].2, "length {}: the particles differ", r.0);
+    }
+}
+
+/// An end time that is no multiple of anything lands exactly, and so does a last step of
+/// 1e-13 s.
+#[test]
+fn an_odd_end_time_lands_exactly() {
+    let mut sim = Simulation::from_toml_str(&hydrostatic(&[])).unwrap();
+    let t_end = 0.123_456_789_012_345_6;
+    sim.advance(t_end).unwrap();
+    assert_eq!(sim.time(), t_end);
+    sim.advance(t_end + 1e-13).unwrap();
+    assert_eq!(sim.time(), t_end + 1e-13);
+    sound(&sim, "odd end time");
+}
+
+/// A body force of 1e30 m/s²: the force limit 0.25 sqrt(h / |a|) would take the step to
+/// 4e-17 s, below 1e-9 h / c0: the step fails naming the limit and a particle, nothing moved.
+#[test]
+fn a_collapsing_time_step_is_an_error_naming_the_particle() {
+    let text = hydrostatic(&[(
+        "gravity = [0.0, -9.81]",
+        "gravity = [0.0, -9.81]\nbody_force = [1e30, 0.0]",
+    )]);
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    let x0 = sim.positions();
+    let e = sim.step().unwrap_err();
+    assert!(matches!(e, HouleError::Unstable(_)));
+    let m = e.to_string();
+    assert!(
+        m.contains("collapsed") && m.contains("force limit") && m.contains("particle"),
+        "{m}"
+    );
+    assert_eq!(sim.positions(), x0);
+    assert_eq!(sim.time(), 0.0);
+}
