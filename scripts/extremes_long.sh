@@ -25,7 +25,7 @@ run() { # name, sed expression
         t >= 10 { if (n++ == 0 || $p < pmin) pmin = $p; if ($p > pmax || n == 1) pmax = $p;
                   if (n == 1 || $e < emin) emin = $e; if (n == 1 || $e > emax) emax = $e }
         { pl = $p; el = $e; tl = t }
-        END { printf "| %s | %.1f (%+.2f %%) | %.1f (%+.2f %%) | %.1f … %.1f | %.4f | %.4f | %.4f … %.4f |\n",
+        END { printf "| %s | %.1f (%+.2f %%) | %.1f (%+.2f %%) | %.1f … %.1f | %.6f | %.6f | %.6f … %.6f |\n",
               name, p1, 100 * (p1 / 4905 - 1), pl, 100 * (pl / 4905 - 1), pmin, pmax, e1, el, emin, emax }' \
         "$d/probes.csv" >> "$OUT/table.md"
 }

@@ -79,8 +79,8 @@ fn overlap_warnings(scene: &Scene) -> Vec<String> {
     let mut w = Vec::new();
     for j in 0..b.len() {
         for i in 0..j {
-            let overlap = (0..scene.dim)
-                .all(|k| b[i].min[k].max(b[j].min[k]) < b[i].max[k].min(b[j].max[k]));
+            let overlap =
+                (0..scene.dim).all(|k| b[i].min[k].max(b[j].min[k]) < b[i].max[k].min(b[j].max[k]));
             if overlap {
                 w.push(format!(
                     "fluid_box[{j}] overlaps fluid_box[{i}]: the overlap is filled twice (twice \
