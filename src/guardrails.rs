@@ -5,7 +5,8 @@
 
 use crate::scene::{IntegratorKind, KernelKind, ProbeKind, Scene};
 
-/// Fewer particles than this across a fluid box's depth (along gravity) is below the
+/// Fewer particles than this across the water's depth (along gravity; fluid boxes stacked
+/// or nested count as one body of water) is below the
 /// coarsest resolution any validation ran at: the wave channel and the seed's plate at
 /// depth/dx = 10 (docs/VALIDATION.md).
 pub const MIN_PARTICLES_DEPTH: f64 = 10.0;
@@ -114,7 +115,7 @@ pub fn density_warning(scene: &Scene, t: f64, fraction: f64) -> String {
     )
 }
 
-/// Fluid boxes with fewer than MIN_PARTICLES_DEPTH particles across their depth.
+/// Fluid boxes in water with fewer than MIN_PARTICLES_DEPTH particles across its depth.
 fn depth_warnings(scene: &Scene) -> Vec<String> {
     let g = &scene.fluid.gravity;
     // the axis gravity acts along (the largest component); none without gravity
@@ -126,15 +127,14 @@ fn depth_warnings(scene: &Scene) -> Vec<String> {
     };
     let dx = scene.numerics.dx;
     let names = ["x", "y", "z"];
-    scene
-        .fluid_box
-        .iter()
-        .enumerate()
-        .filter_map(|(b, fb)| {
-            let across = (fb.max[axis] - fb.min[axis]) / dx;
+    let boxes = &scene.fluid_box;
+    (0..boxes.len())
+        .filter_map(|b| {
+            let (lo, hi) = water_column(scene, axis, b);
+            let across = (hi - lo) / dx;
             (across < MIN_PARTICLES_DEPTH).then(|| {
                 format!(
-                    "fluid_box[{b}]: {across:.1} particles across its depth along {} \
+                    "fluid_box[{b}]: {across:.1} particles across the water's depth along {} \
                      (numerics.dx = {dx}); fewer than {MIN_PARTICLES_DEPTH} is below every \
                      validated resolution",
                     names[axis]
@@ -142,6 +142,38 @@ fn depth_warnings(scene: &Scene) -> Vec<String> {
             })
         })
         .collect()
+}
+
+/// The extent along `axis` of the water that fluid box `b` belongs to: the union of the
+/// boxes over its footprint (overlapping it across `axis`) that overlap or touch it and
+/// each other along `axis` (boxes stacked into one body of water).
+fn water_column(scene: &Scene, axis: usize, b: usize) -> (f64, f64) {
+    let boxes = &scene.fluid_box;
+    let tol = 0.5 * scene.numerics.dx;
+    let over = |i: usize| {
+        (0..scene.dim)
+            .filter(|&k| k != axis)
+            .all(|k| boxes[b].min[k].max(boxes[i].min[k]) < boxes[b].max[k].min(boxes[i].max[k]))
+    };
+    let (mut lo, mut hi) = (boxes[b].min[axis], boxes[b].max[axis]);
+    loop {
+        let mut grew = false;
+        for (i, o) in boxes.iter().enumerate() {
+            if over(i) && o.min[axis] <= hi + tol && o.max[axis] >= lo - tol {
+                if o.min[axis] < lo {
+                    lo = o.min[axis];
+                    grew = true;
+                }
+                if o.max[axis] > hi {
+                    hi = o.max[axis];
+                    grew = true;
+                }
+            }
+        }
+        if !grew {
+            return (lo, hi);
+        }
+    }
 }
 
 /// Probes at points where no fluid will ever be: more than a kernel support outside the

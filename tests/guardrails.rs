@@ -150,3 +150,29 @@ fn the_shipped_scenes_pass_the_guardrails() {
     }
     assert!(n >= 5);
 }
+
+/// The depth guardrail counts the water, not each box: two 0.1 m boxes stacked into 0.2 m
+/// (10 particles at dx = 0.02) do not warn; one of them alone (5 particles) does.
+#[test]
+fn stacked_fluid_boxes_are_one_body_of_water() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/guardrails/depth.toml"
+    ))
+    .unwrap();
+    let one = "[[fluid_box]]\nmin = [0.0, 0.0]\nmax = [0.5, 0.1]\n";
+    assert!(text.contains(one));
+    let stacked = text.replace(
+        one,
+        &format!("{one}\n[[fluid_box]]\nmin = [0.0, 0.1]\nmax = [0.5, 0.2]\n"),
+    );
+    let scene = houle::scene::Scene::from_toml_str(&stacked).unwrap();
+    let w = houle::guardrails::warnings(&scene);
+    assert!(w.is_empty(), "{w:?}");
+    let scene = houle::scene::Scene::from_toml_str(&text).unwrap();
+    let w = houle::guardrails::warnings(&scene);
+    assert!(
+        w.len() == 1 && w[0].contains("particles across the water"),
+        "{w:?}"
+    );
+}
