@@ -78,6 +78,27 @@ fn by_id(sim: &Simulation) -> Vec<Vec<f64>> {
     v.into_iter().map(|p| p.1).collect()
 }
 
+/// The largest particle speed (2D).
+fn max_speed(sim: &Simulation) -> f64 {
+    sim.velocities()
+        .chunks(2)
+        .map(|v| v[0].hypot(v[1]))
+        .fold(0.0, f64::max)
+}
+
+/// The largest distance, along any axis, between the particles of `a` and those of `b`
+/// mapped by `map` (both by id).
+fn max_gap(a: &Simulation, b: &Simulation, map: impl Fn(&[f64]) -> [f64; 2]) -> f64 {
+    by_id(a)
+        .iter()
+        .zip(&by_id(b))
+        .map(|(p, q)| {
+            let q = map(q);
+            (q[0] - p[0]).abs().max((q[1] - p[1]).abs())
+        })
+        .fold(0.0, f64::max)
+}
+
 fn probe(sim: &Simulation, name: &str) -> f64 {
     sim.probe_values()[sim.probe_index(name).unwrap()]
 }
@@ -146,11 +167,7 @@ fn sound_speed_factor_3_and_40_keep_still_water_still() {
         sim.advance(1.0).unwrap();
         sound(&sim, factor);
         let p = probe(&sim, "p_bottom");
-        let umax = sim
-            .velocities()
-            .chunks(2)
-            .map(|v| v[0].hypot(v[1]))
-            .fold(0.0, f64::max);
+        let umax = max_speed(&sim);
         let scale = (G * 0.5f64).sqrt();
         println!(
             "factor {factor}: p_bottom {p:.1} Pa ({:+.3} %), max |u| {umax:.3e} m/s ({:.3e} sqrt(gH)), warnings {:?}",
@@ -192,11 +209,7 @@ fn h_over_dx_at_the_ends_of_its_range() {
         sim.advance(0.5).unwrap();
         sound(&sim, hdx);
         let p = probe(&sim, "p_bottom");
-        let umax = sim
-            .velocities()
-            .chunks(2)
-            .map(|v| v[0].hypot(v[1]))
-            .fold(0.0, f64::max);
+        let umax = max_speed(&sim);
         println!("h/dx {hdx}: p_bottom {p:.1} Pa, max |u| {umax:.3e} m/s");
         if hdx == "4.0" {
             assert!((p / 4905.0 - 1.0).abs() < 0.03, "{p}");
@@ -294,12 +307,7 @@ fn far_from_the_origin() {
         sim.step().unwrap();
     }
     sound(&sim, "far");
-    let (a, b) = (by_id(&base), by_id(&sim));
-    let dmax = a
-        .iter()
-        .zip(&b)
-        .map(|(p, q)| ((q[0] - 1e4) - p[0]).abs().max((q[1] - p[1]).abs()))
-        .fold(0.0, f64::max);
+    let dmax = max_gap(&base, &sim, |q| [q[0] - 1e4, q[1]]);
     println!("far: max position difference {dmax:.3e} m");
     assert!(dmax < 1e-11, "{dmax}");
     assert!((sim.time() / base.time() - 1.0).abs() < 1e-12);
@@ -336,16 +344,7 @@ fn a_tiny_tank_is_the_same_scene() {
         sim.step().unwrap();
     }
     sound(&sim, "tiny");
-    let (a, b) = (by_id(&base), by_id(&sim));
-    let dmax = a
-        .iter()
-        .zip(&b)
-        .map(|(p, q)| {
-            (q[0] * 2000.0 - p[0])
-                .abs()
-                .max((q[1] * 2000.0 - p[1]).abs())
-        })
-        .fold(0.0, f64::max);
+    let dmax = max_gap(&base, &sim, |q| [q[0] * 2000.0, q[1] * 2000.0]);
     let ratio = base.time() / sim.time();
     println!("tiny: time ratio {ratio}, max scaled position difference {dmax:.3e} m");
     assert!(dmax < 1e-12, "{dmax}");

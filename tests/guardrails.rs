@@ -75,6 +75,24 @@ fn strict_turns_each_guardrail_into_an_error() {
     }
 }
 
+/// `houle run` of `scene` to 0.02 s on one thread, into `out`.
+fn run_to_0_02(out: impl AsRef<Path>, scene: impl AsRef<Path>) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_houle"))
+        .args([
+            "run",
+            "--quiet",
+            "--threads",
+            "1",
+            "--end-time",
+            "0.02",
+            "--out",
+        ])
+        .arg(out.as_ref())
+        .arg(scene.as_ref())
+        .output()
+        .unwrap()
+}
+
 /// The runner prints each guardrail and writes it to DIR/warnings.txt, the density one
 /// too, which appears while stepping; with strict it fails, naming it.
 #[test]
@@ -83,20 +101,7 @@ fn the_runner_prints_and_records_each_guardrail() {
     for (path, text, needle) in scenes() {
         let stem = path.file_stem().unwrap().to_str().unwrap().to_string();
         let out = base.join(&stem);
-        let o = Command::new(env!("CARGO_BIN_EXE_houle"))
-            .args([
-                "run",
-                "--quiet",
-                "--threads",
-                "1",
-                "--end-time",
-                "0.02",
-                "--out",
-            ])
-            .arg(&out)
-            .arg(&path)
-            .output()
-            .unwrap();
+        let o = run_to_0_02(&out, &path);
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert!(o.status.success(), "{stem}: {stderr}");
         assert!(
@@ -109,20 +114,7 @@ fn the_runner_prints_and_records_each_guardrail() {
 
         let strict_path = base.join(format!("{stem}_strict.toml"));
         std::fs::write(&strict_path, strict(&text)).unwrap();
-        let o = Command::new(env!("CARGO_BIN_EXE_houle"))
-            .args([
-                "run",
-                "--quiet",
-                "--threads",
-                "1",
-                "--end-time",
-                "0.02",
-                "--out",
-            ])
-            .arg(base.join(format!("{stem}_strict")))
-            .arg(&strict_path)
-            .output()
-            .unwrap();
+        let o = run_to_0_02(base.join(format!("{stem}_strict")), &strict_path);
         let stderr = String::from_utf8_lossy(&o.stderr);
         assert!(!o.status.success(), "{stem} strict: accepted");
         assert!(
