@@ -30,6 +30,7 @@ mod analysis_json;
 mod plate_theory;
 mod plot;
 mod reflect;
+mod work;
 
 /// Houle: weakly-compressible SPH for coastal engineering. Each subcommand has --help.
 #[derive(Parser)]
@@ -45,8 +46,10 @@ enum Command {
     ///
     /// DIR/probes.csv has a header `time,<probe names in scene order>` and one row per
     /// output.probe_interval, the last at the end time; DIR/warnings.txt lists valid but
-    /// doubtful scene values (also printed); DIR/scene.toml is the scene as run; with
-    /// output.vtk_interval, DIR/particles_NNNNNN.vtk are particle snapshots.
+    /// doubtful scene values (also printed); DIR/scene.toml is the scene as run;
+    /// DIR/work.toml the run's particles, steps, pair interactions, mean neighbour count,
+    /// threads and wall seconds; with output.vtk_interval, DIR/particles_NNNNNN.vtk are
+    /// particle snapshots.
     Run(Args),
     /// Incident and reflected waves from the gauges of a probes.csv, at one frequency.
     ///
@@ -381,17 +384,18 @@ fn run(args: Args) -> Result<(), String> {
     agree(host, Ok(()), || "rank 0 could not write probes.csv".into())?;
     let started = Instant::now();
     let mut result = step_to_end(&args, host, &mut sim, probes.as_mut(), end);
+    let el = started.elapsed().as_secs_f64();
     let flushed = probes.as_mut().map_or(Ok(()), Probes::flush);
     if let Err(e) = agree(host, flushed, || "rank 0 could not write probes.csv".into())
         && result.is_ok()
     {
         result = Err(e);
     }
-    let wrote = if root {
+    let wrote = work::write(&sim, host, el, &args.out).and(if root {
         analysis_json::write(&sim, &args.out)
     } else {
         Ok(())
-    };
+    });
     if root && sim.scene().output.plot {
         // the probes are written; a plot that cannot be drawn is reported, the run stands
         let png = args.out.join("probes.png");
@@ -400,13 +404,13 @@ fn run(args: Args) -> Result<(), String> {
         }
     }
     if let Err(e) = agree(host, wrote, || {
-        "rank 0 could not write analysis.json".into()
+        "rank 0 could not write work.toml or analysis.json".into()
     }) && result.is_ok()
     {
         result = Err(e);
     }
     if !args.quiet {
-        summary(&sim, host, started.elapsed().as_secs_f64(), &args.out);
+        work::summary(&sim, host, el, &args.out);
     }
     drop(sim);
     result
@@ -476,32 +480,6 @@ fn step_to_end(
     }
     bar.finish_and_clear();
     Ok(())
-}
-
-/// The last line on stderr (rank 0): particles, steps, wall time and throughput.
-fn summary(sim: &Simulation, host: Option<&host::Host>, el: f64, dir: &Path) {
-    let st = sim.stats();
-    let sum = |v: u64| host.map_or(v, |h| h.sum(v));
-    let (particles, reflections, pairs) = (
-        sum(sim.particle_count() as u64),
-        sum(st.wall_reflections),
-        sum(st.pair_interactions),
-    );
-    let (rank, ranks) = sim.rank();
-    if rank == 0 {
-        eprintln!(
-            "houle: {particles} particles{}, t = {:.4} s, {} steps, {reflections} wall reflections, {el:.1} s wall, {:.2e} pair interactions/s; wrote {}",
-            if ranks > 1 {
-                format!(" on {ranks} ranks")
-            } else {
-                String::new()
-            },
-            sim.time(),
-            st.steps,
-            pairs as f64 / el.max(1e-9),
-            dir.join("probes.csv").display()
-        );
-    }
 }
 
 /// The runner as an MPI host (`--mpi`).
