@@ -9,12 +9,14 @@ use std::path::Path;
 
 mod diffusion;
 mod plates;
+mod presets;
 mod probes;
 mod tank;
 mod viscosity;
 mod wave_channel;
 pub use diffusion::DensityDiffusion;
 pub use plates::PlateSpec;
+pub use presets::{Preset, PresetValues};
 pub use probes::{GaugeX, MAX_GAUGES, ProbeColumn, ProbeKind, ProbeSpec};
 pub use tank::{Axis, Tank, WallCondition, WallConditions, WallName};
 pub use viscosity::Viscosity;
@@ -162,6 +164,13 @@ pub struct Numerics {
     /// Warnings (limits.rs, guardrails.rs) are errors.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub strict: bool,
+    /// The preset that filled in the keys the scene left out (presets.rs); the keys it
+    /// set are in the fields above.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset: Option<Preset>,
+    /// The length (m) that sets a preset's dx.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub preset_length: Option<f64>,
 }
 
 /// `numerics.shifting`: δr = −A h U dt ∇C after each step.
@@ -311,7 +320,11 @@ fn check_vec(key: &str, v: &[f64], dim: usize) -> Result<()> {
 impl Scene {
     /// Parses and validates a scene from TOML text.
     pub fn from_toml_str(text: &str) -> Result<Scene> {
-        let scene: Scene = toml::from_str(text).map_err(|e| HouleError::Scene(e.to_string()))?;
+        let scene: Scene = match presets::expand(text)? {
+            None => toml::from_str(text),
+            Some(table) => table.try_into(),
+        }
+        .map_err(|e| HouleError::Scene(e.to_string()))?;
         scene.validate()?;
         Ok(scene)
     }
