@@ -5,5 +5,6 @@
 pub mod plate_theory;
 pub mod reflection;
 pub mod sea_state;
+pub mod standing_wave;
 pub mod viscous_flows;
 pub mod waves;
