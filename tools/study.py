@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""The speed-against-accuracy study (issue 15): runs a grid of numerical settings on
+reference cases, caches every run under out/study/CASE/RUN/, and writes the tables
+(docs/STUDY.md, or --report FILE) and the Pareto plots (docs/img/study_*.png).
+
+    python3 tools/study.py [--quick] [--cases mm,db,hs,sw,tg] [--threads 1,2]
+                           [--report FILE] [--no-plots] [--check]
+
+The grid, from each case's shipped settings: the dx ladder (halving) × kernel × h/dx block
+in full, then one setting at a time (integrator, CFL, sound_speed_factor, artificial
+viscosity, δ-SPH) at the shipped dx, then the presets. --quick runs the CI grid: the
+presets, and the shipped settings at the two coarsest dx. A run whose DIR/work.toml exists
+for the same scene text is not run again (an interrupted study resumes). Every run is
+timed on each thread count of --threads; its probes must be the same bit for bit on each.
+--check exits 1 when a preset's error exceeds what docs/SCENE.md promises (PRESET_BOUNDS).
+
+Pure Python (tomllib); the plots need matplotlib (scripts/study.sh installs it).
+"""
+import argparse
+import hashlib
+import math
+import os
+import re
+import subprocess
+import sys
+
+from refdata import ROOT, interp, read_probes, read_table
+import study_cases
+from study_cases import drop_key, set_key
+
+OUT = os.path.join(ROOT, "out/study")
+
+# kernel → the three h/dx of the block (the tested range is guardrails::tested_h_over_dx)
+H_OVER_DX = {"gaussian": [1.1, 1.33, 1.6], "wendland": [1.5, 2.0, 2.5], "cubic": [1.2, 1.6, 2.0]}
+# integrator → three CFL up to its measured limit (docs/VALIDATION.md, "CFL limits")
+CFL = {"rk2": [0.1, 0.5, 1.0], "rk4": [0.2, 0.5, 1.0], "symplectic": [0.2, 0.5, 1.0],
+       "verlet": [0.1, 0.2, 0.35]}
+PRESETS = ["draft", "standard", "fine"]
+
+
+def read_work(path):
+    w = {}
+    with open(path) as f:
+        for line in f:
+            if "=" in line and not line.startswith("#"):
+                k, v = line.split("=", 1)
+                w[k.strip()] = float(v)
+    return w
+
+
+class Run:
+    """One setting of one case: its scene text, where it is cached, and its results."""
+
+    def __init__(self, case, name, text, group, settings):
+        self.case, self.name, self.text, self.group = case, name, text, group
+        self.settings = settings  # what differs from the shipped scene, for the tables
+        self.dir = os.path.join(OUT, case.key, name)
+        self.work = {}
+        self.errors = {}
+
+    def cached(self, threads):
+        scene = os.path.join(self.dir, "input.toml")
+        if not os.path.exists(scene) or open(scene).read() != self.text:
+            return False
+        return all(os.path.exists(os.path.join(self.dir, f"work_{t}.toml"))
+                   or os.path.exists(os.path.join(self.dir, f"failed_{t}.txt")) for t in threads)
+
+    def execute(self, threads):
+        os.makedirs(self.dir, exist_ok=True)
+        scene = os.path.join(self.dir, "input.toml")
+        if not os.path.exists(scene) or open(scene).read() != self.text:
+            for t in threads:  # another scene was cached here: its results go
+                for f in (f"work_{t}.toml", f"failed_{t}.txt"):
+                    if os.path.exists(os.path.join(self.dir, f)):
+                        os.remove(os.path.join(self.dir, f))
+            with open(scene, "w") as f:
+                f.write(self.text)
+        digests = []
+        for t in threads:
+            done = os.path.join(self.dir, f"work_{t}.toml")
+            out = os.path.join(self.dir, f"threads_{t}")
+            failed = os.path.join(self.dir, f"failed_{t}.txt")
+            if not os.path.exists(done) and not os.path.exists(failed):
+                why = self.case.execute(self, scene, out, t)
+                if why is not None:
+                    with open(failed, "w") as f:
+                        f.write(why + "\n")
+                else:
+                    os.replace(os.path.join(out, "work.toml"), done)
+            if os.path.exists(failed):
+                digests.append(open(failed).read())
+                continue
+            digests.append(hashlib.sha256(open(os.path.join(out, self.case.series), "rb").read()).hexdigest())
+        if len(set(digests)) != 1:
+            sys.exit(f"{self.case.key}/{self.name}: the results differ between thread counts {threads}")
+
+    def load(self, threads):
+        self.failed = None
+        failed = os.path.join(self.dir, f"failed_{threads[0]}.txt")
+        if os.path.exists(failed):
+            self.failed = open(failed).read().strip()
+            self.errors = {m: float("nan") for m in self.case.measures}
+            return
+        for t in threads:
+            self.work[t] = read_work(os.path.join(self.dir, f"work_{t}.toml"))
+        self.errors = self.case.errors(os.path.join(self.dir, f"threads_{threads[0]}"))
+
+
+def grid(case, quick):
+    """The runs of one case: (group, name, text, settings)."""
+    base = case.scene_text()
+    runs = []
+
+    def add(group, name, text, settings):
+        if name not in [r[1] for r in runs]:
+            runs.append((group, name, text, settings))
+
+    shipped = case.shipped
+    ladder = case.ladder[:2] if quick else case.ladder
+    for level, ratio in enumerate(ladder):
+        dx = case.length / ratio
+        text = set_key(base, "numerics", "dx", f"{dx:.10g}")
+        kernels = ["gaussian"] if quick or level >= case.block_levels else list(H_OVER_DX)
+        for kernel in kernels:
+            hs = [shipped["h_over_dx"]] if quick or level >= case.block_levels else H_OVER_DX[kernel]
+            for h in hs:
+                t = set_key(set_key(text, "numerics", "kernel", f'"{kernel}"'), "numerics", "h_over_dx", h)
+                add("block", f"r{ratio:g}_{kernel}_{h:g}", t, f"{case.length_name}/dx = {ratio:g}, {kernel}, h/dx = {h:g}")
+    if not quick:
+        for integ, cfls in CFL.items():
+            for c in cfls:
+                t = set_key(set_key(base, "numerics", "integrator", f'"{integ}"'), "numerics", "cfl", c)
+                add("one", f"{integ}_cfl{c:g}", t, f"{integ}, CFL {c:g}")
+        for name, text, settings in case.sound_speeds(base):
+            add("one", name, text, settings)
+        for name, visc in case.viscosities():
+            add("one", name, set_key(base, "numerics", "viscosity", visc), f"viscosity {visc}")
+        for name, diff in case.diffusions():
+            add("one", name, set_key(base, "numerics", "density_diffusion", diff), f"δ-SPH {diff}")
+    for p in PRESETS if case.presets else []:
+        t = base
+        for key in ["dx", "kernel", "h_over_dx", "integrator", "cfl"]:
+            t = drop_key(t, "numerics", key)
+        t = drop_key(t, "fluid", "sound_speed_factor")
+        t = set_key(set_key(t, "numerics", "preset", f'"{p}"'), "numerics", "preset_length", case.depth)
+        # the cache must miss when the presets' values change: the source that sets them
+        stamp = hashlib.sha256(open(os.path.join(ROOT, "src/scene/presets.rs"), "rb").read()).hexdigest()
+        t = f"# src/scene/presets.rs {stamp[:16]}\n" + t
+        add("preset", f"preset_{p}", t, f"preset {p}, preset_length = {case.depth:g} (the depth)")
+    return runs
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--cases", default=",".join(study_cases.CASES))
+    ap.add_argument("--threads", default="1,2")
+    ap.add_argument("--report")
+    ap.add_argument("--no-plots", action="store_true")
+    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--list", action="store_true", help="print the runs and stop")
+    ap.add_argument("--cached", action="store_true", help="report the cached runs only, run nothing")
+    ap.add_argument("--groups", default="block,one,preset", help="which runs: block, one, preset")
+    a = ap.parse_args()
+    threads = [int(t) for t in a.threads.split(",")]
+    cases = [study_cases.CASES[k] for k in a.cases.split(",")]
+    results = {}
+    for case in cases:
+        groups = a.groups.split(",")
+        runs = [Run(case, n, t, g, s) for g, n, t, s in grid(case, a.quick) if g in groups]
+        if a.list:
+            for r in runs:
+                print(case.key, r.group, r.name, "cached" if r.cached(threads) else "")
+            continue
+        if a.cached:
+            runs = [r for r in runs if r.cached(threads)]
+        for i, r in enumerate(runs):
+            if not r.cached(threads):
+                print(f"study: {case.key} {i + 1}/{len(runs)} {r.name}", file=sys.stderr, flush=True)
+            r.execute(threads)
+            r.load(threads)
+        results[case.key] = runs
+    if a.list:
+        return 0
+    import study_report
+    text, failures = study_report.report(cases, results, threads, a.quick, not a.no_plots)
+    path = a.report or os.path.join(ROOT, "docs/STUDY.md")
+    with open(path, "w") as f:
+        f.write(text)
+    print(f"study: wrote {path}", file=sys.stderr)
+    if a.check and failures:
+        for f in failures:
+            print(f"study: {f}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
