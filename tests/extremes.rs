@@ -42,16 +42,25 @@ fn dam_break(changes: &[(&str, &str)]) -> String {
     text
 }
 
-/// Every output of the simulation is finite and every particle inside the tank.
+/// Every output of the simulation is finite and no particle beyond a wall (a splash may
+/// leave through an open face, as from an open tank).
 fn sound(sim: &Simulation, what: &str) {
     let s = sim.scene();
     let d = s.dim;
+    let wall = |k: usize, max: bool| {
+        s.tank
+            .walls
+            .iter()
+            .any(|w| w.axis_side(d) == Some((k, max)))
+    };
     let x = sim.positions();
     for (i, p) in x.chunks(d).enumerate() {
         for k in 0..d {
             assert!(
-                p[k].is_finite() && p[k] >= s.tank.min[k] && p[k] <= s.tank.max[k],
-                "{what}: particle {i} at {p:?} outside the tank"
+                p[k].is_finite()
+                    && (p[k] >= s.tank.min[k] || !wall(k, false))
+                    && (p[k] <= s.tank.max[k] || !wall(k, true)),
+                "{what}: particle {i} at {p:?} beyond a wall"
             );
         }
     }
@@ -433,4 +442,73 @@ fn a_collapsing_time_step_is_an_error_naming_the_particle() {
     );
     assert_eq!(sim.positions(), x0);
     assert_eq!(sim.time(), 0.0);
+}
+
+/// The smallest distance between two fluid particles (2D, all pairs).
+fn min_pair_distance(sim: &Simulation) -> f64 {
+    let x = sim.positions();
+    let p: Vec<&[f64]> = x.chunks(2).collect();
+    let mut best = f64::INFINITY;
+    for i in 0..p.len() {
+        for j in i + 1..p.len() {
+            best = best.min((p[i][0] - p[j][0]).hypot(p[i][1] - p[j][1]));
+        }
+    }
+    best
+}
+
+/// A violent impact with strong tension (tests/data/extremes/impact.toml): a block falling
+/// at 4 m/s onto the bed, 0.3 s. It must stay sound, and the case is what it claims: the
+/// bed's pressure peaks above ρ c0 u (measured: 210 kPa, 2.65 ρ c0 u), the water inside goes
+/// into tension below −ρ c0 u / 4 (measured: −33 kPa, −0.42 ρ c0 u, at 0.1 m), the density
+/// guardrail warns (4.5 % of the particles beyond 1 % at t = 0.010 s). What the tension
+/// does (docs/VALIDATION.md, "Extremes"): it pulls particles onto each other — the closest
+/// pair comes within 1e-3 dx (measured: 2e-4 dx at t = 0.126 s), the tensile instability
+/// of SPH with a Tait law that has no cavitation — and thin sheets leave the impact at up
+/// to 3.3 times its speed (bound 4); nothing becomes non-finite or crosses a wall.
+#[test]
+fn a_violent_impact_with_tension_stays_sound() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/extremes/impact.toml"
+    ))
+    .unwrap();
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    let (u, dx) = (4.0, 0.01);
+    let rho_c_u = 1000.0 * 10.0 * (2.0 * G * 0.2f64).sqrt() * u;
+    let (mut p_max, mut p_min, mut gap, mut speed) = (0.0f64, 0.0f64, f64::INFINITY, 0.0f64);
+    let mut gap_at = 0.0;
+    for k in 1..=600 {
+        sim.advance(k as f64 * 0.0005).unwrap();
+        sound(&sim, "impact");
+        p_max = p_max.max(probe(&sim, "p_bottom"));
+        p_min = p_min.min(probe(&sim, "p_mid")).min(probe(&sim, "p_bottom"));
+        speed = speed.max(max_speed(&sim));
+        let g = min_pair_distance(&sim);
+        if g < gap {
+            (gap, gap_at) = (g, sim.time());
+        }
+    }
+    println!(
+        "p_max {:.2} ρc0u, p_min {:.2} ρc0u, closest pair {:.2e} dx at t = {gap_at:.4}, \
+         fastest {:.2} u",
+        p_max / rho_c_u,
+        p_min / rho_c_u,
+        gap / dx,
+        speed / u
+    );
+    assert!(p_max > rho_c_u, "{p_max}");
+    assert!(p_min < -0.25 * rho_c_u, "{p_min}");
+    assert!(
+        gap < 1e-3 * dx,
+        "the tension no longer pairs particles: {gap}"
+    );
+    assert!(speed < 4.0 * u, "{speed}");
+    assert!(
+        sim.warnings()
+            .iter()
+            .any(|w| w.contains("|ρ/ρ0 − 1| above 1 %")),
+        "{:?}",
+        sim.warnings()
+    );
 }
