@@ -58,6 +58,32 @@ fn runner_writes_probes_and_vtk() {
         assert!(text.contains("SCALARS pressure double 1"));
     }
     assert!(!out.join("particles_000003.vtk").exists());
+    // the work of the run, as the library counts it
+    let work = std::fs::read_to_string(out.join("work.toml")).unwrap();
+    let value = |key: &str| -> f64 {
+        let line = work.lines().find(|l| l.starts_with(&format!("{key} = ")));
+        line.unwrap_or_else(|| panic!("{key}: {work}"))
+            .split(" = ")
+            .nth(1)
+            .unwrap()
+            .parse()
+            .unwrap()
+    };
+    let mut sim = Simulation::from_toml_str(&hydrostatic_with("")).unwrap();
+    for k in 1..=5 {
+        sim.advance(k as f64 * 0.01).unwrap(); // as the runner: to each probe row
+    }
+    let st = sim.stats();
+    assert_eq!(value("particles"), 625.0);
+    assert_eq!(value("steps"), st.steps as f64);
+    assert_eq!(value("evaluations"), st.evaluations as f64);
+    assert_eq!(value("pair_interactions"), st.pair_interactions as f64);
+    let mean = st.pair_interactions as f64 / (625.0 * st.evaluations as f64);
+    assert!((value("mean_neighbours") - mean).abs() < 1e-3, "{work}");
+    assert!(
+        value("threads") >= 1.0 && value("wall_seconds") >= 0.0,
+        "{work}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
