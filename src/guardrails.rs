@@ -33,15 +33,16 @@ pub fn tested_h_over_dx(kind: KernelKind) -> (f64, f64) {
     }
 }
 
-/// The largest `numerics.cfl` at which an integrator ran the seed's dam break stably
-/// through its impact (dx = 0.024, to 1 s; scripts/cfl_limits.sh, docs/VALIDATION.md, "CFL
-/// limits"): Verlet fails at 0.4 and runs at 0.35; RK2, RK4 and the symplectic scheme ran
-/// at every CFL up to the accepted maximum 1, their surge front at 0.4 s within 0.03 % of
-/// the run at CFL 0.05.
+/// The largest `numerics.cfl` at which an integrator ran both the seed's dam break through
+/// its impact (dx = 0.024, to 1 s; scripts/cfl_limits.sh, docs/VALIDATION.md, "CFL
+/// limits") and the Martin & Moyce column (scenes/martin_moyce.toml; the study,
+/// docs/STUDY.md): Verlet fails at 0.4 on the dam break and at 0.35 on the column, and
+/// runs at 0.3 on both; RK2, RK4 and the symplectic scheme ran at every CFL up to the
+/// accepted maximum 1, their dam-break front at 0.4 s within 0.03 % of the run at CFL 0.05.
 pub fn cfl_limit(kind: IntegratorKind) -> f64 {
     match kind {
         IntegratorKind::Rk2 | IntegratorKind::Rk4 | IntegratorKind::Symplectic => 1.0,
-        IntegratorKind::Verlet => 0.35,
+        IntegratorKind::Verlet => 0.3,
     }
 }
 

@@ -124,7 +124,7 @@ fn each_integrator_at_and_past_its_cfl_limit() {
         ("rk2", 1.0),
         ("rk4", 1.0),
         ("symplectic", 1.0),
-        ("verlet", 0.35),
+        ("verlet", 0.3),
     ] {
         let front = |cfl: f64| {
             let text = dam_break(&[

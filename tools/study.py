@@ -32,9 +32,10 @@ OUT = os.path.join(ROOT, "out/study")
 
 # kernel → the three h/dx of the block (the tested range is guardrails::tested_h_over_dx)
 H_OVER_DX = {"gaussian": [1.1, 1.33, 1.6], "wendland": [1.5, 2.0, 2.5], "cubic": [1.2, 1.6, 2.0]}
-# integrator → three CFL up to its measured limit (docs/VALIDATION.md, "CFL limits")
+# integrator → three CFL up to its measured limit (docs/VALIDATION.md, "CFL limits"), and
+# for verlet the first one past it
 CFL = {"rk2": [0.1, 0.5, 1.0], "rk4": [0.2, 0.5, 1.0], "symplectic": [0.2, 0.5, 1.0],
-       "verlet": [0.1, 0.2, 0.35]}
+       "verlet": [0.1, 0.2, 0.3, 0.35]}  # verlet: 0.35 is past its limit (guardrails::cfl_limit)
 PRESETS = ["draft", "standard", "fine"]
 
 
