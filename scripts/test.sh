@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test of the project: formatting and lint checks, the Rust tests (unit tests,
-# validation tests, determinism, C ABI, header) in release mode, then the embedding tests
+# validation tests, determinism, C ABI, header) in release mode, the study's quick grid
+# (scripts/study.sh --quick), then the embedding tests
 # through CMake/ctest (C and Fortran examples, valgrind, header checks, find_package
 # consumer), then the MPI decomposition tests (tests/mpi.rs, under mpirun). Installs the Debian packages it needs when a tool is missing.
 set -euo pipefail
@@ -12,6 +13,9 @@ export CARGO_TERM_COLOR=never
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
 cargo test --release
+# the study's quick grid: the presets and the coarse shipped runs, each preset's error
+# against the bound docs/SCENE.md promises (docs/STUDY.md; about 3 minutes)
+bash scripts/study.sh --quick
 bash scripts/test_embedding.sh   # also installs OpenMPI and libclang when missing
 # the MPI decomposition: lint with the feature on, then bitwise equality with serial runs
 cargo clippy --release --all-targets --features mpi -- -D warnings

@@ -167,15 +167,17 @@ class Buchner(Case):
 
 
 class Hydrostatic(Case):
-    """scenes/hydrostatic.toml (5 s): the bottom pressure, mean over the last second,
-    against ρ g d; the largest speed at two points over the last 2.5 s, in % of √(g d)."""
+    """scenes/hydrostatic.toml to 2 s (the shipped scene runs 5 s; the study's budget):
+    the bottom pressure, mean over the last second, against ρ g d; the largest speed at two
+    points over the last second, in % of √(g d)."""
     key = "hs"
-    title = "Hydrostatic tank (scenes/hydrostatic.toml, 5 s)"
+    title = "Hydrostatic tank (scenes/hydrostatic.toml to 2 s)"
     scene = "scenes/hydrostatic.toml"
+    end_time = 2.0
     length, length_name = 0.5, "d"
     depth = 0.5
     ladder = [12.5, 25, 50, 100]
-    block_levels = 3
+    block_levels = 2
     shipped = {"ratio": 25, "h_over_dx": 1.33}
     extra = """
 [[probe]]
@@ -189,7 +191,7 @@ kind = "velocity"
 position = [0.04, 0.46]
 """
     measures = {"pressure": "bottom pressure, mean over the last second, against ρ g d",
-                "speed": "largest spurious speed at mid-depth and near the surface's corner, in % of √(g d)"}
+                "speed": "largest spurious speed at mid-depth and near the surface's corner over the last second, in % of √(g d)"}
     primary = "pressure"
 
     def viscosities(self):
@@ -207,7 +209,7 @@ position = [0.04, 0.46]
         speed = 0.0
         for name in ["u_mid", "u_corner"]:
             for t, u, v in zip(col["time"], col[f"{name}_u"], col[f"{name}_v"]):
-                if t >= end - 2.5:
+                if t >= end - 1.0:
                     speed = max(speed, math.hypot(u, v))
         return {"pressure": 100 * (sum(p) / len(p) / (1000.0 * G * depth) - 1),
                 "speed": 100 * speed / math.sqrt(G * depth)}
@@ -245,7 +247,7 @@ class StandingWave(Case):
     depth = 0.5
     ladder = [10, 20, 40, 80]
     block_levels = 3
-    shipped = {"ratio": 40, "h_over_dx": 1.33}
+    shipped = {"ratio": 20, "h_over_dx": 1.33}
     measures = {"period": "period against linear theory 2π/ω = 0.8018 s",
                 "loss": "amplitude lost per period (linear inviscid theory: none)"}
     primary = "loss"
@@ -291,9 +293,9 @@ class TaylorGreen(Case):
     length, length_name = 1.0, "L"
     depth = 1.0
     presets = False  # the presets are for free-surface scenes, their length a depth
-    ladder = [25, 50, 100, 200]
-    block_levels = 2
-    shipped = {"ratio": 50, "h_over_dx": 1.33}
+    ladder = [16, 32, 64, 128]
+    block_levels = 3
+    shipped = {"ratio": 64, "h_over_dx": 1.33}
     measures = {"umax": "largest speed at t = 1 s against U e^{−8π²t/Re}",
                 "l1": "L1 velocity error Σ|u − u_exact| / Σ|u_exact| at t = 1 s"}
     primary = "umax"
