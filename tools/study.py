@@ -49,6 +49,11 @@ def read_work(path):
     return w
 
 
+def meaning(text):
+    """The scene text without its comment lines (the presets' stamp kept)."""
+    return [l for l in text.split("\n") if not l.startswith("#") or l.startswith("# src/scene/presets.rs")]
+
+
 class Run:
     """One setting of one case: its scene text, where it is cached, and its results."""
 
@@ -59,9 +64,14 @@ class Run:
         self.work = {}
         self.errors = {}
 
-    def cached(self, threads):
+    def same_scene(self):
+        """Whether the cached run is of this scene (comments aside, but for the presets'
+        stamp: editing a scene's notes keeps its runs)."""
         scene = os.path.join(self.dir, "input.toml")
-        if not os.path.exists(scene) or open(scene).read() != self.text:
+        return os.path.exists(scene) and meaning(open(scene).read()) == meaning(self.text)
+
+    def cached(self, threads):
+        if not self.same_scene():
             return False
         return all(os.path.exists(os.path.join(self.dir, f"work_{t}.toml"))
                    or os.path.exists(os.path.join(self.dir, f"failed_{t}.txt")) for t in threads)
@@ -69,7 +79,7 @@ class Run:
     def execute(self, threads):
         os.makedirs(self.dir, exist_ok=True)
         scene = os.path.join(self.dir, "input.toml")
-        if not os.path.exists(scene) or open(scene).read() != self.text:
+        if not self.same_scene():
             for t in threads:  # another scene was cached here: its results go
                 for f in (f"work_{t}.toml", f"failed_{t}.txt"):
                     if os.path.exists(os.path.join(self.dir, f)):
