@@ -8,11 +8,12 @@
 //! |---|---|
 //! | 0 | magic `HOULECKP` |
 //! | 8 | format version (u32), dim (u32) |
-//! | 16 | flags (u32; bit 0: the Verlet previous state follows; bit 1, from version 2: the wavemaker's state follows the scene), A: the words of the analyses' samples (u32; version 1: 0) |
+//! | 16 | flags (u32; bit 0: the Verlet previous state follows; bit 1, from version 2: the wavemaker's state follows the scene; bit 2, from version 3: the clock's compensation follows the scene), A: the words of the analyses' samples (u32; version 1: 0) |
 //! | 24 | particles n (u64), scene text length L (u64) |
 //! | 40 | time, last dt (f64) |
 //! | 56 | steps, evaluations, pair interactions, ghosts, wall reflections (u64; summed over ranks) |
 //! | 96 | the scene as TOML (L bytes, zero-padded to a multiple of 8) |
+//! | … | with flag 2: the clock's compensation (f64): the exact sum of the steps is time + it |
 //! | … | with flag 1: the wavemaker's state: W (u64), then W f64 (Wavemaker::state: the host's paddle, or the absorbing paddle and its history) |
 //! | … | ids (n u64, ascending), x (n·dim f64), u (n·dim), ρ (n); then, with flag 0, the previous step's x, u, ρ |
 //! | … | the in-run analyses' samples (A f64: per analysis in scene order, its next sampling time, n, n times, n values per gauge) |
@@ -24,8 +25,9 @@
 use crate::error::{HouleError, Result};
 
 const MAGIC: &[u8; 8] = b"HOULECKP";
-/// The format this build writes (it reads versions 1 and 2; version 1 has no wavemaker).
-pub const FORMAT_VERSION: u32 = 2;
+/// The format this build writes (it reads versions 1 to 3; version 1 has no wavemaker,
+/// versions 1 and 2 no clock compensation).
+pub const FORMAT_VERSION: u32 = 3;
 /// Most f64 words of a wavemaker's state.
 pub const MAX_WAVEMAKER_WORDS: u64 = 1 << 24;
 const HEADER: usize = 96;
@@ -37,6 +39,9 @@ pub struct Checkpoint {
     /// The scene, as TOML.
     pub scene: String,
     pub time: f64,
+    /// The clock's compensation: the exact sum of the steps is time + clock_low (0 in
+    /// files of versions 1 and 2).
+    pub clock_low: f64,
     pub last_dt: f64,
     /// steps, evaluations, pair interactions, ghosts, wall reflections
     pub counters: [u64; 5],
@@ -68,13 +73,20 @@ fn padded(len: usize) -> usize {
     len.div_ceil(8) * 8
 }
 
-/// Words of f64 and u64 after the scene: the wavemaker, ids, x, v, rho, the previous
-/// state and the analyses' samples.
-fn body_words(n: u64, dim: u64, prev: bool, wavemaker: Option<u64>, analyses: u64) -> Option<u64> {
+/// Words of f64 and u64 after the scene: the clock's compensation, the wavemaker, ids, x,
+/// v, rho, the previous state and the analyses' samples.
+fn body_words(
+    n: u64,
+    dim: u64,
+    (prev, clock): (bool, bool),
+    wavemaker: Option<u64>,
+    analyses: u64,
+) -> Option<u64> {
     let state = n.checked_mul(2 * dim + 1)?;
     let prev_words = if prev { state } else { 0 };
     let wm = wavemaker.map_or(0, |w| 1 + w);
     n.checked_add(state)?
+        .checked_add(clock as u64)?
         .checked_add(prev_words)?
         .checked_add(wm)?
         .checked_add(analyses)
@@ -88,10 +100,11 @@ impl Checkpoint {
     /// The file's bytes.
     pub fn encode(&self) -> Vec<u8> {
         let n = self.ids.len();
+        let clock = self.clock_low.to_bits() != 0;
         let words = body_words(
             n as u64,
             self.dim as u64,
-            self.prev.is_some(),
+            (self.prev.is_some(), clock),
             self.wavemaker.as_ref().map(|w| w.len() as u64),
             self.analyses.len() as u64,
         )
@@ -100,7 +113,9 @@ impl Checkpoint {
         b.extend_from_slice(MAGIC);
         b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         b.extend_from_slice(&(self.dim as u32).to_le_bytes());
-        let flags = self.prev.is_some() as u32 | (self.wavemaker.is_some() as u32) << 1;
+        let flags = self.prev.is_some() as u32
+            | (self.wavemaker.is_some() as u32) << 1
+            | (clock as u32) << 2;
         b.extend_from_slice(&flags.to_le_bytes());
         let a = u32::try_from(self.analyses.len()).expect("analyses' samples fit in u32 words");
         b.extend_from_slice(&a.to_le_bytes());
@@ -115,6 +130,9 @@ impl Checkpoint {
         }
         b.extend_from_slice(self.scene.as_bytes());
         b.resize(HEADER + padded(self.scene.len()), 0);
+        if clock {
+            b.extend_from_slice(&self.clock_low.to_le_bytes());
+        }
         if let Some(w) = &self.wavemaker {
             b.extend_from_slice(&(w.len() as u64).to_le_bytes());
             for f in w {
@@ -157,7 +175,7 @@ impl Checkpoint {
         let u32_at = |o: usize| u32::from_le_bytes(bytes[o..o + 4].try_into().expect("4"));
         let u64_at = |o: usize| u64::from_le_bytes(bytes[o..o + 8].try_into().expect("8"));
         let version = u32_at(8);
-        if version != FORMAT_VERSION && version != 1 {
+        if !(1..=FORMAT_VERSION).contains(&version) {
             return bad(format!(
                 "format version {version}; this houle ({}) reads versions 1 to {FORMAT_VERSION}{}",
                 env!("CARGO_PKG_VERSION"),
@@ -173,18 +191,19 @@ impl Checkpoint {
             return bad(format!("dim = {dim} in the header: must be 2 or 3"));
         }
         let flags = u32_at(16);
-        let known = if version == 1 { 1 } else { 3 };
+        let known = [1, 3, 7][version as usize - 1];
         let analysis_words = u32_at(20) as u64;
         if flags & !known != 0 || (version == 1 && analysis_words != 0) {
             return bad(format!("unknown flags {flags:#x} in the header"));
         }
         let prev = flags & 1 == 1;
         let has_wavemaker = flags & 2 == 2;
+        let clock = flags & 4 == 4;
         let (n, scene_len) = (u64_at(24), u64_at(32));
         let scene_end =
             (HEADER as u64).saturating_add(padded(scene_len.min(u64::MAX / 2) as usize) as u64);
         let wavemaker_words = if has_wavemaker {
-            let at = scene_end as usize;
+            let at = (scene_end as usize).saturating_add(8 * clock as usize);
             if bytes.len() < at + 8 {
                 return bad(format!(
                     "{} bytes: truncated before the wavemaker's state",
@@ -199,10 +218,16 @@ impl Checkpoint {
         } else {
             None
         };
-        let expected = body_words(n, dim as u64, prev, wavemaker_words, analysis_words)
-            .and_then(|w| w.checked_mul(8))
-            .and_then(|w| w.checked_add(padded(scene_len.min(u64::MAX / 2) as usize) as u64))
-            .and_then(|w| w.checked_add(HEADER as u64 + 8));
+        let expected = body_words(
+            n,
+            dim as u64,
+            (prev, clock),
+            wavemaker_words,
+            analysis_words,
+        )
+        .and_then(|w| w.checked_mul(8))
+        .and_then(|w| w.checked_add(padded(scene_len.min(u64::MAX / 2) as usize) as u64))
+        .and_then(|w| w.checked_add(HEADER as u64 + 8));
         if expected != Some(bytes.len() as u64) {
             return bad(format!(
                 "{} bytes, but its header ({n} particles, a scene of {scene_len} bytes) needs {} \
@@ -232,6 +257,11 @@ impl Checkpoint {
             at += 8 * count;
             words
         };
+        let clock_low = if clock {
+            f64::from_bits(take(1)[0])
+        } else {
+            0.0
+        };
         let wavemaker = wavemaker_words.map(|w| {
             take(1);
             take(w as usize).into_iter().map(f64::from_bits).collect()
@@ -249,6 +279,7 @@ impl Checkpoint {
             dim: d,
             scene,
             time: f64::from_le_bytes(bytes[40..48].try_into().expect("8")),
+            clock_low,
             last_dt: f64::from_le_bytes(bytes[48..56].try_into().expect("8")),
             counters: std::array::from_fn(|k| u64_at(56 + 8 * k)),
             ids,
@@ -329,6 +360,7 @@ mod tests {
             dim: 2,
             scene: "dim = 2\n# é\n".into(),
             time: 0.125,
+            clock_low: if prev { 1.5e-18 } else { 0.0 },
             last_dt: 1e-4,
             counters: [7, 14, 1000, 3, 1],
             ids: vec![0, 64, 128],
@@ -374,9 +406,9 @@ mod tests {
     #[test]
     fn a_newer_format_is_named() {
         let mut b = sample(false).encode();
-        b[8] = 3;
+        b[8] = 4;
         let e = Checkpoint::decode(&b, "t").unwrap_err().to_string();
-        assert!(e.contains("version 3") && e.contains("newer"), "{e}");
+        assert!(e.contains("version 4") && e.contains("newer"), "{e}");
     }
 
     #[test]

@@ -512,3 +512,52 @@ fn a_violent_impact_with_tension_stays_sound() {
         sim.warnings()
     );
 }
+
+/// 10⁶ steps without drift of the clock: one particle at rest in a closed box without
+/// gravity steps at a constant dt (≈ 1.33e-4 s, not a binary fraction) to t ≈ 133 s. The
+/// clock must be the correctly rounded exact sum of the steps' dt (summed exactly in
+/// 2⁻¹⁰⁰ s units), within an ulp of t (measured: 0 ulp); the plain sum `t += dt` of the
+/// same steps, the clock before 2026-12-20, drifts by 2.5e-9 s (84,327 ulp).
+#[test]
+fn a_million_steps_keep_an_exact_clock() {
+    let text = r#"dim = 2
+end_time = 1000.0
+[fluid]
+gravity = [0.0, 0.0]
+sound_speed = 10.0
+[numerics]
+dx = 0.001
+cfl = 1.0
+[tank]
+min = [0.0, 0.0]
+max = [0.1, 0.1]
+walls = ["left", "right", "bottom", "top"]
+[[fluid_box]]
+min = [0.05, 0.05]
+max = [0.051, 0.051]
+"#;
+    let mut sim = Simulation::from_toml_str(text).unwrap();
+    let scale = 2f64.powi(100);
+    let (mut exact, mut plain) = (0i128, 0.0f64);
+    for _ in 0..1_000_000 {
+        let dt = sim.step().unwrap();
+        let units = dt * scale;
+        assert_eq!(units.fract(), 0.0, "dt {dt} is not a multiple of 2^-100");
+        exact += units as i128;
+        plain += dt;
+    }
+    let exact = exact as f64 / scale; // i128 → f64 rounds to nearest; the division is exact
+    let ulp = f64::EPSILON * exact;
+    println!(
+        "t = {exact} s: the clock is {:.1} ulp from the exact sum, the plain sum {:.1} ulp ({:e} s)",
+        (sim.time() - exact) / ulp,
+        (plain - exact) / ulp,
+        plain - exact
+    );
+    assert!(
+        (sim.time() - exact).abs() <= ulp,
+        "{} vs {exact}",
+        sim.time()
+    );
+    sound(&sim, "a million steps");
+}

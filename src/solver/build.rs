@@ -275,6 +275,7 @@ impl<const D: usize> Solver<D> {
             s,
             ids,
             time: 0.0,
+            time_low: 0.0,
             last_dt: 0.0,
             stats: Stats::default(),
             failed: None,

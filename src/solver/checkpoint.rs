@@ -62,6 +62,7 @@ impl<const D: usize> Solver<D> {
             dim: D,
             scene: self.scene.to_toml(),
             time: self.time,
+            clock_low: self.time_low,
             last_dt: self.last_dt,
             counters: [st.steps, st.evaluations, summed[0], summed[1], summed[2]],
             ids: records.iter().map(|r| r[0]).collect(),
@@ -129,6 +130,7 @@ impl<const D: usize> Solver<D> {
         let root = solver.comm.rank() == 0;
         let share = |v: u64| if root { v } else { 0 };
         solver.time = c.time;
+        solver.time_low = c.clock_low;
         if let (Some(w), Some(state)) = (solver.wavemaker.as_mut(), c.wavemaker.as_ref()) {
             w.restore_state(state)
                 .map_err(|e| bad(format!("its wavemaker: {e}")))?;

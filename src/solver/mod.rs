@@ -111,7 +111,10 @@ pub struct Solver<const D: usize> {
     w: State<D>,
     accum: State<D>,
     ids: Vec<u64>,
+    /// The clock, a double-double: the exact sum of the steps is time + time_low (to
+    /// 2⁻¹⁰⁶ of it), so that it does not drift over millions of steps (`clock_add`).
     time: f64,
+    time_low: f64,
     last_dt: f64,
     stats: Stats,
     verlet_prev_valid: bool,
@@ -467,11 +470,7 @@ impl<const D: usize> Solver<D> {
         self.eval(false, self.time);
         let (own, limit, vmax) = self.choose_dt();
         let dt = own.min(dt_max);
-        let t_new = if dt_max.is_finite() && dt == dt_max {
-            self.time + dt_max
-        } else {
-            self.time + dt
-        };
+        let (t_new, low_new) = clock_add(self.time, self.time_low, dt);
         // a bounded clock: every step moves it, by a dt that has not collapsed
         if own < crate::limits::DT_COLLAPSE * self.pp.h / self.pp.c0 || t_new <= self.time {
             let e = self.clock_error(own, dt_max, t_new, limit);
@@ -530,7 +529,7 @@ impl<const D: usize> Solver<D> {
             return Err(e);
         }
         std::mem::swap(&mut self.s, &mut self.w);
-        self.time = t_new;
+        (self.time, self.time_low) = (t_new, low_new);
         if let Some(wm) = self.wavemaker.as_mut() {
             wm.step_done(t_new);
         }
@@ -566,17 +565,30 @@ impl<const D: usize> Solver<D> {
         }
         while self.time < t_end {
             let remaining = t_end - self.time;
+            // landing on t_end defines the clock there: its compensation is spent
             if remaining <= 1e-12 * t_end.abs().max(1.0) {
-                self.time = t_end;
+                (self.time, self.time_low) = (t_end, 0.0);
                 break;
             }
             self.step_limited(remaining)?;
             if remaining == self.last_dt {
-                self.time = t_end;
+                (self.time, self.time_low) = (t_end, 0.0);
             }
         }
         Ok(())
     }
+}
+
+/// hi + low + dt as a double-double (hi, low) with hi the nearest f64 to the sum: Knuth's
+/// two-sum of hi and dt, the old compensation added to its error, then renormalised. A
+/// plain `t += dt` loses up to half an ulp of t each step (10⁶ steps of 1e-4 s drift by
+/// about 1e-9 s, tests/extremes.rs); this clock stays the correctly rounded sum.
+fn clock_add(hi: f64, low: f64, dt: f64) -> (f64, f64) {
+    let s = hi + dt;
+    let b = s - hi;
+    let e = (hi - (s - b)) + (dt - b) + low;
+    let t = s + e;
+    (t, e - (t - s))
 }
 
 /// What set a step's dt (with the reduced max |u| or max |a|).
