@@ -33,16 +33,20 @@ pub fn tested_h_over_dx(kind: KernelKind) -> (f64, f64) {
     }
 }
 
-/// The largest `numerics.cfl` at which an integrator ran both the seed's dam break through
-/// its impact (dx = 0.024, to 1 s; scripts/cfl_limits.sh, docs/VALIDATION.md, "CFL
-/// limits") and the Martin & Moyce column (scenes/martin_moyce.toml; the study,
-/// docs/STUDY.md): Verlet fails at 0.4 on the dam break and at 0.35 on the column, and
-/// runs at 0.3 on both; RK2, RK4 and the symplectic scheme ran at every CFL up to the
-/// accepted maximum 1, their dam-break front at 0.4 s within 0.03 % of the run at CFL 0.05.
+/// The largest `numerics.cfl` at which an integrator ran every case measured soundly: the
+/// seed's dam break through its impact (dx = 0.024, to 1 s; scripts/cfl_limits.sh,
+/// docs/VALIDATION.md, "CFL limits") and the study's cases (docs/STUDY.md). The still tank
+/// (scenes/hydrostatic.toml: α = 0.02, no density diffusion) sets RK2's and the
+/// symplectic scheme's: their stability regions leave out the imaginary axis, so undamped
+/// sound grows unless the step is small — sound at 0.4 (spurious speed 0.10 % of √(g d)),
+/// 3 % of √(g d) at 0.45, −50 % density at 1.0 — where the dam break, with δ-SPH, ran at 1.
+/// RK4's region holds the axis: sound at 1 everywhere. Verlet: 0.2 (the still tank stirs
+/// to 0.9 % at 0.25 and 16 % at 0.3; the Martin & Moyce column fails at 0.35).
 pub fn cfl_limit(kind: IntegratorKind) -> f64 {
     match kind {
-        IntegratorKind::Rk2 | IntegratorKind::Rk4 | IntegratorKind::Symplectic => 1.0,
-        IntegratorKind::Verlet => 0.3,
+        IntegratorKind::Rk4 => 1.0,
+        IntegratorKind::Rk2 | IntegratorKind::Symplectic => 0.4,
+        IntegratorKind::Verlet => 0.2,
     }
 }
 

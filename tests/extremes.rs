@@ -121,10 +121,10 @@ fn probe(sim: &Simulation, name: &str) -> f64 {
 #[test]
 fn each_integrator_at_and_past_its_cfl_limit() {
     for (integ, limit) in [
-        ("rk2", 1.0),
+        ("rk2", 0.4),
         ("rk4", 1.0),
-        ("symplectic", 1.0),
-        ("verlet", 0.3),
+        ("symplectic", 0.4),
+        ("verlet", 0.2),
     ] {
         let front = |cfl: f64| {
             let text = dam_break(&[
@@ -514,10 +514,10 @@ fn a_violent_impact_with_tension_stays_sound() {
 }
 
 /// 10⁶ steps without drift of the clock: one particle at rest in a closed box without
-/// gravity steps at a constant dt (≈ 1.33e-4 s, not a binary fraction) to t ≈ 133 s. The
+/// gravity steps at a constant dt (5.32e-5 s, not a binary fraction) to t = 53.2 s. The
 /// clock must be the correctly rounded exact sum of the steps' dt (summed exactly in
 /// 2⁻¹⁰⁰ s units), within an ulp of t (measured: 0 ulp); the plain sum `t += dt` of the
-/// same steps, the clock before 2026-12-20, drifts by 2.5e-9 s (84,327 ulp).
+/// same steps, the clock before 2026-12-20, drifts by 1.4e-9 s (117,785 ulp).
 #[test]
 fn a_million_steps_keep_an_exact_clock() {
     let text = r#"dim = 2
@@ -527,7 +527,7 @@ gravity = [0.0, 0.0]
 sound_speed = 10.0
 [numerics]
 dx = 0.001
-cfl = 1.0
+cfl = 0.4
 [tank]
 min = [0.0, 0.0]
 max = [0.1, 0.1]
