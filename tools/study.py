@@ -171,6 +171,7 @@ def main():
     ap.add_argument("--check", action="store_true")
     ap.add_argument("--list", action="store_true", help="print the runs and stop")
     ap.add_argument("--cached", action="store_true", help="report the cached runs only, run nothing")
+    ap.add_argument("--reverse", action="store_true", help="run the grid from its end (a second process)")
     ap.add_argument("--groups", default="block,one,preset", help="which runs: block, one, preset")
     a = ap.parse_args()
     threads = [int(t) for t in a.threads.split(",")]
@@ -185,10 +186,11 @@ def main():
             continue
         if a.cached:
             runs = [r for r in runs if r.cached(threads)]
-        for i, r in enumerate(runs):
+        for i, r in enumerate(reversed(runs) if a.reverse else runs):
             if not r.cached(threads):
                 print(f"study: {case.key} {i + 1}/{len(runs)} {r.name}", file=sys.stderr, flush=True)
             r.execute(threads)
+        for r in runs:
             r.load(threads)
         results[case.key] = runs
     if a.list:

@@ -5,9 +5,20 @@ import os
 
 from refdata import ROOT
 
-# What docs/SCENE.md promises for each preset: case → measure → the largest |error| (%)
-# the preset may show (the study's measurement, rounded up; tools/study.py --check).
-PRESET_BOUNDS = {}
+# What docs/SCENE.md promises for each preset: case → preset → measure → the largest
+# |error| (%) it may show: the study's measurement of 2026-12-20 (docs/STUDY.md, "Presets")
+# times 1.2, rounded up to 1, 1.5, 2, 3, 4, 5, 6, 8 × a power of ten (tools/study.py --check,
+# in CI through scripts/study.sh --quick). A change that makes a preset worse fails CI.
+PRESET_BOUNDS = {
+    "mm": {"draft": {"front_speed": 1.5, "column": 3}, "standard": {"front_speed": 4, "column": 4},
+           "fine": {"front_speed": 15, "column": 3}},
+    "db": {"draft": {"impact_time": 2, "plateau": 60}, "standard": {"impact_time": 8, "plateau": 50},
+           "fine": {"impact_time": 5, "plateau": 50}},
+    "hs": {"draft": {"pressure": 1.5, "speed": 0.1}, "standard": {"pressure": 1.5, "speed": 0.1},
+           "fine": {"pressure": 1.5, "speed": 0.1}},
+    "sw": {"draft": {"period": 4, "loss": 20}, "standard": {"period": 0.3, "loss": 10},
+           "fine": {"period": 0.2, "loss": 6}},
+}
 
 
 def fmt(v, nd=2):
