@@ -28,7 +28,7 @@ from refdata import ROOT, interp, read_probes, read_table
 import study_cases
 from study_cases import drop_key, set_key
 
-OUT = os.path.join(ROOT, "out/study")
+OUT = os.environ.get("HOULE_STUDY_OUT", os.path.join(ROOT, "out/study"))
 
 # kernel → the three h/dx of the block (the tested range is guardrails::tested_h_over_dx)
 H_OVER_DX = {"gaussian": [1.1, 1.33, 1.6], "wendland": [1.5, 2.0, 2.5], "cubic": [1.2, 1.6, 2.0]}
