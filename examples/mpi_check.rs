@@ -5,10 +5,11 @@
 //! every particle's state sorted by id. Two runs agree bit for bit iff the files are equal.
 //!
 //! mpi_check SCENE --out FILE [--serial] [--end-time T] [--rebalance N] [--slabs X1,X2,...]
-//!           [--probe-every N] [--timing] [--steps N]
+//!           [--probe-every N] [--timing] [--steps N] [--shift DX]
 //!
 //! --timing skips the fingerprints and probes (for the benchmark, scripts/bench_mpi.sh);
-//! --steps stops after N steps.
+//! --steps stops after N steps; --shift moves every particle DX along x before the first
+//! step (Simulation::set_positions, the host placing the particles).
 
 use houle::{Scene, Simulation};
 use mpi::collective::SystemOperation;
@@ -56,6 +57,7 @@ struct Args {
     probe_every: u64,
     timing: bool,
     steps: Option<u64>,
+    shift: Option<f64>,
 }
 
 fn parse() -> Args {
@@ -69,6 +71,7 @@ fn parse() -> Args {
         probe_every: 1,
         timing: false,
         steps: None,
+        shift: None,
     };
     let mut it = std::env::args().skip(1);
     while let Some(s) = it.next() {
@@ -81,6 +84,7 @@ fn parse() -> Args {
             "--rebalance" => a.rebalance = Some(val().parse().expect("rebalance")),
             "--probe-every" => a.probe_every = val().parse().expect("probe-every"),
             "--steps" => a.steps = Some(val().parse().expect("steps")),
+            "--shift" => a.shift = Some(val().parse().expect("shift")),
             "--slabs" => {
                 a.slabs = Some(val().split(',').map(|v| v.parse().expect("slab")).collect())
             }
@@ -127,6 +131,17 @@ fn main() {
         assert_eq!(slabs.len(), size + 1, "--slabs needs ranks + 1 bounds");
         sim.set_slab(slabs[rank], slabs[rank + 1])
             .expect("set_slab");
+    }
+    if let Some(dx) = args.shift {
+        // the host moves every particle dx along x (set_positions: some into another slab)
+        let d = sim.dim();
+        let x: Vec<f64> = sim
+            .positions()
+            .into_iter()
+            .enumerate()
+            .map(|(i, c)| if i % d == 0 { c + dx } else { c })
+            .collect();
+        sim.set_positions(&x).expect("set_positions");
     }
     let sum_u64 = |v: u64| -> u64 {
         match &world {

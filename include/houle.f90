@@ -66,6 +66,7 @@ module houle
         houle_probe_by_index, houle_get_probe_values
     public :: houle_warning_count, houle_warning_message
     public :: houle_save, houle_load, houle_load_mpi, houle_set_velocities
+    public :: houle_set_positions
     public :: houle_set_wavemaker, houle_get_wavemaker, houle_reflection
     public :: houle_plate_force
 
@@ -302,6 +303,15 @@ module houle
             integer(c_int64_t), value :: len
             integer(c_int32_t) :: s
         end function c_houle_set_velocities
+
+        function c_houle_set_positions(sim, x, len) &
+            bind(C, name="houle_set_positions") result(s)
+            import :: c_ptr, c_double, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(in) :: x(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_set_positions
 
         function c_houle_get_densities(sim, rho, len) bind(C, name="houle_get_densities") result(s)
             import :: c_ptr, c_double, c_int64_t, c_int32_t
@@ -755,6 +765,17 @@ contains
         integer, intent(out), optional :: status
         call finish(c_houle_set_velocities(sim, uv, size(uv, kind=c_int64_t)), status)
     end subroutine houle_set_velocities
+
+    !> Sets this rank's particles' positions (m) from x, laid out as houle_get_positions
+    !> gives them (dim values per particle, in houle_get_ids order): inside the tank, ahead
+    !> of the piston, not inside a plate. Collective on an MPI simulation (a particle placed
+    !> in another rank's slab moves there: read the ids again).
+    subroutine houle_set_positions(sim, x, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(in), contiguous :: x(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_set_positions(sim, x, size(x, kind=c_int64_t)), status)
+    end subroutine houle_set_positions
 
     subroutine get_velocities_1d(sim, uv, status)
         type(c_ptr), intent(in) :: sim

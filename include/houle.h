@@ -174,6 +174,31 @@ houle_status houle_load_mpi(const char *path, int32_t comm, houle_sim **out);
 houle_status houle_set_velocities(houle_sim *sim, const double *uv, int64_t len);
 
 /**
+ * Sets the fluid particles' positions (m) from the host buffer `x` of `len` doubles, laid
+ * out as houle_get_positions gives them (dim values per particle, interleaved, in
+ * houle_get_ids order; on an MPI simulation each rank gives its own particles'). Before
+ * the first step or between steps. A position must be inside the tank (a wall, an open
+ * face or a corner counts as inside; along a periodic axis [min, max)), ahead of the
+ * piston and not inside a plate. Each particle keeps its velocity and its density (moved
+ * far from its depth, its pressure goes with it). A particle within dx/4 of a wall adds a
+ * warning (houle_warning_count; a mirror wall expects its first layer dx/2 from it), or
+ * with `numerics.strict = true` is refused. On an MPI simulation a particle placed in
+ * another rank's slab moves to that rank: call houle_particle_count and houle_get_ids
+ * again. With the Verlet integrator the next step is a corrective Euler step.
+ * Errors, with the state unchanged: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT
+ * (len < 0, len not particle_count * dim, a value that is NaN or infinite, a position
+ * outside the tank, behind the piston or inside a plate, a particle within dx/4 of a wall
+ * with numerics.strict — the message names its index, the particle and why; on an MPI
+ * simulation every rank fails if one rank's values are refused), HOULE_ERR_PANIC.
+ * Collective on an MPI simulation.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle not used by another thread; `x` is NULL or holds `len`
+ * readable doubles.
+ */
+houle_status houle_set_positions(houle_sim *sim, const double *x, int64_t len);
+
+/**
  * The library's version, "MAJOR.MINOR.PATCH" (the same as HOULE_VERSION_STRING for the
  * header the library was built with). A static string: never NULL, never free it.
  * Not collective.
@@ -577,6 +602,31 @@ houle_status houle_load_mpi(const char *path, int32_t comm, houle_sim **out);
  * readable doubles.
  */
 houle_status houle_set_velocities(houle_sim *sim, const double *uv, int64_t len);
+
+/**
+ * Sets the fluid particles' positions (m) from the host buffer `x` of `len` doubles, laid
+ * out as houle_get_positions gives them (dim values per particle, interleaved, in
+ * houle_get_ids order; on an MPI simulation each rank gives its own particles'). Before
+ * the first step or between steps. A position must be inside the tank (a wall, an open
+ * face or a corner counts as inside; along a periodic axis [min, max)), ahead of the
+ * piston and not inside a plate. Each particle keeps its velocity and its density (moved
+ * far from its depth, its pressure goes with it). A particle within dx/4 of a wall adds a
+ * warning (houle_warning_count; a mirror wall expects its first layer dx/2 from it), or
+ * with `numerics.strict = true` is refused. On an MPI simulation a particle placed in
+ * another rank's slab moves to that rank: call houle_particle_count and houle_get_ids
+ * again. With the Verlet integrator the next step is a corrective Euler step.
+ * Errors, with the state unchanged: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT
+ * (len < 0, len not particle_count * dim, a value that is NaN or infinite, a position
+ * outside the tank, behind the piston or inside a plate, a particle within dx/4 of a wall
+ * with numerics.strict — the message names its index, the particle and why; on an MPI
+ * simulation every rank fails if one rank's values are refused), HOULE_ERR_PANIC.
+ * Collective on an MPI simulation.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle not used by another thread; `x` is NULL or holds `len`
+ * readable doubles.
+ */
+houle_status houle_set_positions(houle_sim *sim, const double *x, int64_t len);
 
 /**
  * Writes the pressure force on the plate called `name` (`[[plate]]`) at the current time

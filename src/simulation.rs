@@ -128,6 +128,12 @@ impl Simulation {
         dispatch!(self, s => s.set_velocities(uv))
     }
 
+    /// Sets this rank's particles' positions (dim values per particle, in `ids` order;
+    /// collective); see `Solver::set_positions`.
+    pub fn set_positions(&mut self, x: &[f64]) -> Result<()> {
+        dispatch!(self, s => s.set_positions(x))
+    }
+
     /// The piston's displacement from rest (m) and velocity (m/s) now, or None without a
     /// wavemaker.
     pub fn wavemaker_motion(&self) -> Option<(f64, f64)> {

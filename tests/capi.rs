@@ -179,6 +179,83 @@ fn handles_and_messages_are_independent_across_threads() {
     }
 }
 
+/// houle_set_positions: a host places the particles (here the column moved 0.1 m right,
+/// its first row on the bed); a position outside the tank, NaN, a wrong length or NULL is
+/// refused and changes nothing.
+#[test]
+fn a_host_sets_the_positions() {
+    let sim = create(SCENE).unwrap();
+    unsafe {
+        let mut n = 0i64;
+        houle_particle_count(sim, &mut n);
+        let mut x = vec![0.0; 2 * n as usize];
+        houle_get_positions(sim, x.as_mut_ptr(), 2 * n);
+        let moved: Vec<f64> = x
+            .iter()
+            .enumerate()
+            .map(|(i, &c)| if i % 2 == 0 { c + 0.1 } else { c - 0.025 })
+            .collect();
+        assert_eq!(
+            houle_set_positions(sim, moved.as_ptr(), 2 * n),
+            houle_status::HOULE_OK
+        );
+        let mut back = vec![0.0; 2 * n as usize];
+        houle_get_positions(sim, back.as_mut_ptr(), 2 * n);
+        assert_eq!(back, moved);
+        let mut front = 0.0;
+        houle_probe(sim, c"front".as_ptr(), &mut front);
+        assert_eq!(front, 0.275);
+        let refused = |x: &[f64], len: i64, status: houle_status, says: &str| {
+            assert_eq!(houle_set_positions(sim, x.as_ptr(), len), status);
+            assert!(message().contains(says), "{}", message());
+        };
+        let mut bad = moved.clone();
+        bad[7] = -1e-12;
+        refused(
+            &bad,
+            2 * n,
+            houle_status::HOULE_ERR_INVALID_ARGUMENT,
+            "x[6..8]",
+        );
+        assert!(message().contains("outside the tank along axis 1 ([0, 0.5])"));
+        bad[7] = f64::NAN;
+        refused(
+            &bad,
+            2 * n,
+            houle_status::HOULE_ERR_INVALID_ARGUMENT,
+            "not a finite",
+        );
+        bad[7] = 0.0;
+        bad[6] = 1.0 + 1e-9;
+        refused(
+            &bad,
+            2 * n,
+            houle_status::HOULE_ERR_INVALID_ARGUMENT,
+            "axis 0",
+        );
+        refused(
+            &moved,
+            2 * n - 1,
+            houle_status::HOULE_ERR_INVALID_ARGUMENT,
+            "it needs 32",
+        );
+        refused(
+            &moved,
+            -1,
+            houle_status::HOULE_ERR_INVALID_ARGUMENT,
+            "len = -1",
+        );
+        assert_eq!(
+            houle_set_positions(sim, ptr::null(), 2 * n),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        houle_get_positions(sim, back.as_mut_ptr(), 2 * n);
+        assert_eq!(back, moved);
+        assert_eq!(houle_advance(sim, 0.01), houle_status::HOULE_OK);
+        houle_destroy(sim);
+    }
+}
+
 /// houle_set_velocities: a host starts the flow; bad values change nothing.
 #[test]
 fn a_host_sets_the_velocities() {

@@ -322,6 +322,226 @@ fn far_from_the_origin() {
     assert!((sim.time() / base.time() - 1.0).abs() < 1e-12);
 }
 
+/// The still tank's 25 × 25 lattice moved by the host (`set_positions`) dx/2 down, each
+/// particle keeping its hydrostatic density: its first row on the bed (y = 0), where each
+/// particle coincides with its own mirror ghost. It warns (the guardrail on host positions:
+/// 25 particles within dx/4 of a wall), and with `numerics.strict` the same positions are
+/// refused and nothing changes. What it must do: stay sound for 0.5 s with bounded speeds,
+/// every speed below 6 % of √(g H) (measured 4.71 %; 0.10 % from the fluid box). What it
+/// does to the pressure, and why it warns: the layer on the bed overlaps its ghosts (each
+/// of its pairs with the row above is counted twice, once mirrored), its density falls as
+/// the water above it settles, and the layer stays stuck on the wall at a third of its
+/// hydrostatic pressure, the row above at 60 %, the third row 20 % above it, carrying the
+/// column: the bed probe reads −89 % of ρ g H at worst (0.2 s) and settles at −51 % (1 to
+/// 3 s, measured by a longer run). Asserted: the pressure stays positive.
+#[test]
+fn particles_started_on_the_bed() {
+    let dx = 0.02;
+    let h = 0.5;
+    // each particle moved dx/2 down: it keeps its own (hydrostatic) density
+    let lower = |sim: &Simulation| -> Vec<f64> {
+        let x = sim.positions();
+        let x: Vec<f64> = x.chunks(2).flat_map(|c| [c[0], c[1] - 0.5 * dx]).collect();
+        x
+    };
+    let strict = hydrostatic(&[("ghost_pressure", "strict = true\nghost_pressure")]);
+    let mut sim = Simulation::from_toml_str(&strict).unwrap();
+    let before = sim.positions();
+    let e = sim.set_positions(&lower(&sim)).unwrap_err();
+    assert!(
+        matches!(&e, HouleError::InvalidArgument(m) if m.contains("strict") && m.contains("25 particle(s) within dx/4")),
+        "{e}"
+    );
+    assert_eq!(sim.positions(), before);
+    let mut sim = Simulation::from_toml_str(&hydrostatic(&[])).unwrap();
+    let x = lower(&sim);
+    assert!(x.chunks(2).filter(|c| c[1] == 0.0).count() == 25);
+    sim.set_positions(&x).unwrap();
+    assert!(
+        sim.warnings()
+            .iter()
+            .any(|w| w.contains("25 particle(s) within dx/4") && w.contains("the min y wall")),
+        "{:?}",
+        sim.warnings()
+    );
+    let (mut umax, mut p_err) = (0.0f64, 0.0f64);
+    while sim.time() < 0.5 {
+        sim.step_limited(0.5 - sim.time()).unwrap();
+        umax = umax.max(max_speed(&sim));
+        let e = probe(&sim, "p_bottom") / (1000.0 * G * h) - 1.0;
+        p_err = if e.abs() > p_err.abs() { e } else { p_err };
+    }
+    sound(&sim, "on the bed");
+    let u_rel = umax / (G * h).sqrt();
+    println!(
+        "on the bed: max |u| {:.2} % of sqrt(g H), bottom pressure {:+.2} %",
+        100.0 * u_rel,
+        100.0 * p_err
+    );
+    assert!(u_rel < 0.06, "{u_rel}");
+    assert!(p_err > -1.0, "{p_err}");
+}
+
+/// The lattice placed with its first and last columns on the side walls as well (the tank
+/// 0.46 m wide, 24 × 25 particles at (i dx, j dx), each keeping its hydrostatic density):
+/// two particles in the corners, a layer on each of three walls, 72 particles warned of.
+/// What it must do: stay sound with bounded speeds, or stop with a clear error (the step
+/// and the particle named, the state kept at the last good step, further steps refused).
+/// Measured: it stays sound to 0.5 s, but the side walls' layers overlapping their ghosts
+/// stir the tank: every speed below 27.8 % of √(g H) (bound 35 %; the bed alone: 4.7 %),
+/// the bed probe at worst −95.3 % of ρ g H (the bed layer's, above). (A host that gave the
+/// same positions to the particles in another order, each particle's density then not
+/// its depth's, stopped with the Wendland kernel at t = 0.27 s, a particle by the corner at
+/// −50 % density, with such an error.)
+#[test]
+fn particles_started_on_the_walls_and_in_the_corners() {
+    let (dx, n) = (0.02, 24usize);
+    let text = hydrostatic(&[
+        (
+            "min = [0.0, 0.0]\nmax = [0.5, 0.8]",
+            "min = [0.0, 0.0]\nmax = [0.46, 0.8]",
+        ),
+        // 23 columns, and one more box one column wide: 24 × 25 particles to place
+        (
+            "min = [0.0, 0.0]\nmax = [0.5, 0.5]",
+            "min = [0.0, 0.0]\nmax = [0.46, 0.5]\n\n[[fluid_box]]\nmin = [0.0, 0.0]\nmax = [0.02, 0.5]",
+        ),
+        ("position = [0.25, 0.0]", "position = [0.23, 0.0]"),
+        ("x = 0.25", "x = 0.23"),
+    ]);
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    assert_eq!(sim.particle_count(), n * 25);
+    // each particle moved dx/2 left and down, keeping its own (hydrostatic) density; the
+    // second box's column (the larger ids at x = 0.01) becomes the last, at x = 0.46
+    let ids = sim.ids();
+    let first_extra = ids.iter().copied().max().unwrap() + 1 - 25;
+    let x: Vec<f64> = sim
+        .positions()
+        .chunks(2)
+        .zip(&ids)
+        .flat_map(|(c, &id)| {
+            let i = if id >= first_extra {
+                n - 1
+            } else {
+                (c[0] / dx).floor() as usize
+            };
+            [i as f64 * dx, c[1] - 0.5 * dx]
+        })
+        .collect();
+    assert_eq!(x.chunks(2).filter(|c| c[0] == 0.46).count(), 25);
+    assert_eq!(
+        x.chunks(2).filter(|c| c[0] == 0.0 && c[1] == 0.0).count(),
+        1
+    );
+    sim.set_positions(&x).unwrap();
+    assert!(
+        sim.warnings()
+            .iter()
+            .any(|w| w.contains("72 particle(s) within dx/4")),
+        "{:?}",
+        sim.warnings()
+    );
+    let (mut umax, mut p_err) = (0.0f64, 0.0f64);
+    let failure = loop {
+        let t = sim.time();
+        match sim.step_limited(0.5 - t) {
+            Ok(_) => {
+                umax = umax.max(max_speed(&sim));
+                let e = probe(&sim, "p_bottom") / (1000.0 * G * 0.5) - 1.0;
+                p_err = if e.abs() > p_err.abs() { e } else { p_err };
+                if sim.time() >= 0.5 {
+                    break None;
+                }
+            }
+            Err(e) => {
+                assert_eq!(sim.time(), t, "the state stays at the last good step");
+                break Some(e);
+            }
+        }
+    };
+    sound(&sim, "on the walls and in the corners");
+    if let Some(e) = failure {
+        println!(
+            "on the walls and in the corners: stops at t = {:.4} s: {e}",
+            sim.time()
+        );
+        assert!(
+            matches!(&e, HouleError::Unstable(m) if m.contains("particle") && m.contains("state kept")),
+            "{e}"
+        );
+        assert!(sim.step().is_err(), "further steps are refused");
+    } else {
+        println!(
+            "on the walls and in the corners: reaches 0.5 s, max |u| {:.2} % of sqrt(g H), bed probe at worst {:+.2} %",
+            100.0 * umax / (G * 0.5f64).sqrt(),
+            100.0 * p_err
+        );
+    }
+    assert!(umax / (G * 0.5f64).sqrt() < 0.35, "{umax}");
+}
+
+/// Particles on cell boundaries: the still tank with the Wendland kernel at h/dx = 1.75
+/// (support, and cell, 3.5 dx = 0.07 m; the cells start at the tank's corner, less two
+/// cells): the lattice's columns and rows at 3.5 dx + 7 m dx (x = 0.07, 0.21, 0.35, 0.49 m) lie
+/// on cell boundaries, up to the rounding of (x − origin) / cell (MEASURED_ON of the
+/// particles land within 1e-12 cells of an integer). Their mirror images, x -> 0.5 − x,
+/// lie a third of a cell from one. The tank is mirror-symmetric, so after 0.5 s every
+/// particle must stand within round-off of its twin's mirror image (a pair lost or
+/// counted twice on a boundary would break the symmetry by the pair's force; bound
+/// 1e-12 m, measured 2.4e-15 m).
+#[test]
+fn particles_on_cell_boundaries_keep_the_mirror_symmetry() {
+    let (dx, width) = (0.02, 0.5);
+    let text = hydrostatic(&[(
+        "kernel = \"gaussian\"\nh_over_dx = 1.33",
+        "kernel = \"wendland\"\nh_over_dx = 1.75",
+    )]);
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    let cell = 2.0 * 1.75 * dx;
+    let origin = -2.0 * cell;
+    let on = sim
+        .positions()
+        .iter()
+        .filter(|&&c| {
+            let f = (c - origin) / cell;
+            (f - f.round()).abs() < 1e-12
+        })
+        .count();
+    let pos = by_id(&sim);
+    let ids = {
+        let mut v = sim.ids();
+        v.sort();
+        v
+    };
+    // the twin of each particle: the one at its mirror image
+    let twin: Vec<usize> = pos
+        .iter()
+        .map(|p| {
+            pos.iter()
+                .position(|q| (q[0] - (width - p[0])).abs() < 1e-9 && (q[1] - p[1]).abs() < 1e-9)
+                .unwrap()
+        })
+        .collect();
+    let mut sym = 0.0f64;
+    while sim.time() < 0.5 {
+        sim.step_limited(0.5 - sim.time()).unwrap();
+    }
+    sound(&sim, "on cell boundaries");
+    let now = by_id(&sim);
+    assert_eq!(sim.ids().len(), ids.len());
+    for (i, &j) in twin.iter().enumerate() {
+        sym = sym
+            .max((now[i][0] - (width - now[j][0])).abs())
+            .max((now[i][1] - now[j][1]).abs());
+    }
+    println!(
+        "on cell boundaries: {on} of {} coordinates on a boundary, asymmetry {sym:.3e} m",
+        2 * pos.len()
+    );
+    assert!(on >= 2 * 3 * 25, "{on}");
+    assert!(sym < 1e-12, "asymmetry {sym}");
+}
+
 /// The still tank at dx = 1e-5 m: every length divided by 2000. Under Froude scaling (g
 /// fixed, c0 = 10 sqrt(2 g H), times by sqrt(2000)) it is the same scene: after the same 200
 /// steps the positions times 2000 equal the full-size tank's within 1e-12 m (measured

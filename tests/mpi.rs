@@ -166,6 +166,24 @@ fn whole_dam_break_is_bitwise_serial_on_1_2_3_ranks() {
     }
 }
 
+/// Positions set by the host (`--shift 0.5`: the column moved 0.5 m along the tank before
+/// the first step, many particles into another rank's slab, which set_positions hands
+/// them to): bitwise the serial run on 2 and 3 ranks.
+#[test]
+fn host_set_positions_are_bitwise_serial_on_2_and_3_ranks() {
+    let sc = scene("shift.toml", "0.03", "rk2");
+    let args = ["--end-time", "0.1", "--shift", "0.5"];
+    let serial = run(0, 1, &sc, "shift_serial.txt", &args);
+    for ranks in [2, 3] {
+        let m = run(ranks, 1, &sc, &format!("shift_{ranks}.txt"), &args);
+        assert_same(
+            &serial,
+            &m,
+            &format!("positions set by the host, {ranks} ranks"),
+        );
+    }
+}
+
 /// Verlet keeps the previous step's state, which migrates with the particle.
 #[test]
 fn verlet_is_bitwise_serial_on_3_ranks_with_rebalancing() {

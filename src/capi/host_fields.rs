@@ -1,4 +1,5 @@
-//! Fields set by the host: houle_set_velocities (a host starts Houle from its own flow).
+//! Fields set by the host: houle_set_velocities (a host starts Houle from its own flow) and
+//! houle_set_positions (a host places the particles itself).
 
 use super::ffi::{Failure, boundary};
 use super::{houle_sim, houle_status, sim_mut};
@@ -40,5 +41,53 @@ pub unsafe extern "C" fn houle_set_velocities(
         // SAFETY: the caller's contract: uv holds len readable doubles.
         let values = unsafe { std::slice::from_raw_parts(uv, n) };
         h.mutate(|s| s.set_velocities(values))
+    })
+}
+
+/// Sets the fluid particles' positions (m) from the host buffer `x` of `len` doubles, laid
+/// out as houle_get_positions gives them (dim values per particle, interleaved, in
+/// houle_get_ids order; on an MPI simulation each rank gives its own particles'). Before
+/// the first step or between steps. A position must be inside the tank (a wall, an open
+/// face or a corner counts as inside; along a periodic axis [min, max)), ahead of the
+/// piston and not inside a plate. Each particle keeps its velocity and its density (moved
+/// far from its depth, its pressure goes with it). A particle within dx/4 of a wall adds a
+/// warning (houle_warning_count; a mirror wall expects its first layer dx/2 from it), or
+/// with `numerics.strict = true` is refused. On an MPI simulation a particle placed in
+/// another rank's slab moves to that rank: call houle_particle_count and houle_get_ids
+/// again. With the Verlet integrator the next step is a corrective Euler step.
+/// Errors, with the state unchanged: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT
+/// (len < 0, len not particle_count * dim, a value that is NaN or infinite, a position
+/// outside the tank, behind the piston or inside a plate, a particle within dx/4 of a wall
+/// with numerics.strict — the message names its index, the particle and why; on an MPI
+/// simulation every rank fails if one rank's values are refused), HOULE_ERR_PANIC.
+/// Collective on an MPI simulation.
+///
+/// # Safety
+/// `sim` is NULL or a live handle not used by another thread; `x` is NULL or holds `len`
+/// readable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn houle_set_positions(
+    sim: *mut houle_sim,
+    x: *const f64,
+    len: i64,
+) -> houle_status {
+    boundary("houle_set_positions", || {
+        // SAFETY: the caller's contract.
+        let h = unsafe { sim_mut(sim) }?;
+        if x.is_null() {
+            return Err(Failure::new(
+                houle_status::HOULE_ERR_NULL_ARGUMENT,
+                "x is NULL",
+            ));
+        }
+        let n = usize::try_from(len).map_err(|_| {
+            Failure::new(
+                houle_status::HOULE_ERR_INVALID_ARGUMENT,
+                format!("len = {len}: must be >= 0"),
+            )
+        })?;
+        // SAFETY: the caller's contract: x holds len readable doubles.
+        let values = unsafe { std::slice::from_raw_parts(x, n) };
+        h.mutate(|s| s.set_positions(values))
     })
 }

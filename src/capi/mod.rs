@@ -22,7 +22,7 @@ mod warnings;
 mod wavemaker;
 
 pub use checkpoint::{houle_load, houle_load_mpi, houle_save};
-pub use host_fields::houle_set_velocities;
+pub use host_fields::{houle_set_positions, houle_set_velocities};
 pub use plates::houle_plate_force;
 pub use warnings::{houle_warning_count, houle_warning_message};
 pub use wavemaker::{houle_get_wavemaker, houle_reflection, houle_set_wavemaker};

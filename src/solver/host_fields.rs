@@ -43,3 +43,141 @@ impl<const D: usize> Solver<D> {
         Ok(())
     }
 }
+
+impl<const D: usize> Solver<D> {
+    /// Sets this rank's particles' positions from the host: `x` holds D values per particle,
+    /// in the order of `ids` (collective: if one rank's values are refused, every rank's
+    /// are, and nothing changes anywhere). A position must be finite, inside the tank (on a
+    /// wall, an open face or a corner is inside; along a periodic axis [min, max)), ahead of
+    /// the piston and not inside a plate. Each particle keeps its velocity and density (a
+    /// host that moves particles far, or permutes them, sets the velocities to match; the
+    /// density stays the particle's). A particle within dx/4 of a wall warns (the guardrail
+    /// `wall_warning`; with `numerics.strict` the positions are refused). Under MPI a
+    /// particle placed in another rank's slab moves to it: read `ids` again after the
+    /// call. With Verlet the next step is a corrective Euler step.
+    pub fn set_positions(&mut self, x: &[f64]) -> Result<()> {
+        let n = self.s.len();
+        let local = if x.len() != D * n {
+            Err(format!(
+                "x has {} values; this rank has {n} particles in {D}D: it needs {}",
+                x.len(),
+                D * n
+            ))
+        } else {
+            x.chunks_exact(D)
+                .enumerate()
+                .find_map(|(i, c)| {
+                    self.misplaced(&Vect::<D>::from_column_slice(c))
+                        .map(|why| (i, why))
+                })
+                .map_or(Ok(()), |(i, why)| {
+                    Err(format!(
+                        "x[{}..{}] = {:?} (particle {}): {why}",
+                        D * i,
+                        D * i + D,
+                        &x[D * i..D * i + D],
+                        self.ids[i] >> GHOST_BITS
+                    ))
+                })
+        };
+        if self.comm.max(if local.is_err() { 1.0 } else { 0.0 }) > 0.0 {
+            return Err(HouleError::InvalidArgument(local.err().unwrap_or_else(
+                || "another rank's positions were refused; nothing changed".into(),
+            )));
+        }
+        if let Some(msg) = self.wall_warning(x) {
+            if self.scene.numerics.strict {
+                return Err(HouleError::InvalidArgument(format!(
+                    "numerics.strict = true: {msg}; nothing changed"
+                )));
+            }
+            self.warnings.push(msg);
+        }
+        for (p, c) in self.s.x.iter_mut().zip(x.chunks_exact(D)) {
+            *p = Vect::<D>::from_column_slice(c);
+        }
+        self.verlet_prev_valid = false;
+        self.halo_of_s.set(false);
+        if self.comm.size() > 1 {
+            self.migrate();
+        }
+        Ok(())
+    }
+
+    /// Why a particle may not stand at `x` (None: it may).
+    fn misplaced(&self, x: &Vect<D>) -> Option<String> {
+        if let Some(k) = (0..D).find(|&k| !x[k].is_finite()) {
+            return Some(format!("component {k} is not a finite number"));
+        }
+        let (lo, hi) = (&self.scene.tank.min, &self.scene.tank.max);
+        for k in 0..D {
+            let periodic = self.scene.tank.periodic.iter().any(|a| a.index() == k);
+            if x[k] < lo[k] || x[k] > hi[k] || (periodic && x[k] == hi[k]) {
+                let end = if periodic { ")" } else { "]" };
+                return Some(format!(
+                    "outside the tank along axis {k} ([{}, {}{end})",
+                    lo[k], hi[k]
+                ));
+            }
+        }
+        if let Some(p) = self.walls.piston {
+            let at = self.walls.walls[p].pos;
+            if x[0] < at {
+                return Some(format!("behind the piston (at x = {at})"));
+            }
+        }
+        if let Some(b) = self.walls.plates.boxes.iter().position(|b| b.contains(x)) {
+            return Some(format!(
+                "inside plate {:?}",
+                self.scene.plate.get(b).map_or("", |p| p.name.as_str())
+            ));
+        }
+        None
+    }
+
+    /// The guardrail on host positions (collective): particles closer than dx/4 to a
+    /// mirror wall (or the piston). A mirror wall expects its first layer dx/2 from it, its
+    /// ghosts dx/2 behind; a particle much closer overlaps its own ghost and the start
+    /// sends pressure waves through the water (docs/VALIDATION.md, "Extremes").
+    fn wall_warning(&self, x: &[f64]) -> Option<String> {
+        let near = 0.25 * self.scene.numerics.dx;
+        let walls = &self.walls.walls;
+        let (mut count, mut nearest, mut which) = (0u64, f64::INFINITY, 0usize);
+        for c in x.chunks_exact(D) {
+            for (w, wall) in walls.iter().enumerate() {
+                let d = (c[wall.axis] - wall.pos).abs();
+                if d < nearest {
+                    (nearest, which) = (d, w);
+                }
+            }
+            count += u64::from(walls.iter().any(|w| (c[w.axis] - w.pos).abs() < near));
+        }
+        let mut n = [count];
+        self.comm.sum_u64(&mut n);
+        if n[0] == 0 {
+            return None;
+        }
+        let nearest_all = -self.comm.max(-nearest);
+        let side = |w: usize| {
+            let wall = &walls[w];
+            let names = ["x", "y", "z"];
+            let end = if wall.max_side { "max" } else { "min" };
+            if self.walls.piston == Some(w) {
+                "the piston".to_string()
+            } else {
+                format!("the {end} {} wall", names[wall.axis])
+            }
+        };
+        // the same wall named on every rank: the largest index among the nearest ones
+        let which = self.comm.max(if nearest == nearest_all {
+            which as f64
+        } else {
+            -1.0
+        }) as usize;
+        let at = format!(", {}", side(which));
+        Some(format!(
+            "set_positions: {} particle(s) within dx/4 = {near} m of a wall (the nearest {nearest_all:e} m{at}): a mirror wall expects its first layer dx/2 from it; closer, a particle overlaps its own ghost and the start sends pressure waves through the water (a still tank started with its first layer on the bed settles with the bed pressure 51 % low: docs/VALIDATION.md, \"Extremes\")",
+            n[0]
+        ))
+    }
+}

@@ -120,6 +120,7 @@ int main(int argc, char **argv)
     OK(houle_get_positions(sim, xy, 2 * n));
     OK(houle_get_velocities(sim, uv, 2 * n));
     OK(houle_set_velocities(sim, uv, 2 * n)); /* the same values: nothing changes */
+    OK(houle_set_positions(sim, xy, 2 * n));  /* the same values: nothing changes */
     OK(houle_get_densities(sim, rho, n));
     OK(houle_get_pressures(sim, p, n));
     for (i = 0; i < n; ++i) {

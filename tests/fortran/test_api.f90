@@ -118,6 +118,9 @@ program test_api
     call houle_get_velocities(sim, uv2, status=st)
     call check(st == HOULE_OK .and. all(uv == 0) .and. all(uv2 == 0), 'fluid at rest')
     call houle_set_velocities(sim, uv) ! the same values: nothing changes
+    call houle_set_positions(sim, xy) ! the same values: nothing changes
+    call houle_set_positions(sim, short, status=st)
+    call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'x has 2 values', 'houle_set_positions, short')
     call houle_set_velocities(sim, short, status=st)
     call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'uv has 2 values', 'houle_set_velocities, short')
     call houle_get_densities(sim, rho)
