@@ -18,13 +18,10 @@ Pure Python (tomllib); the plots need matplotlib (scripts/study.sh installs it).
 """
 import argparse
 import hashlib
-import math
 import os
-import re
-import subprocess
 import sys
 
-from refdata import ROOT, interp, read_probes, read_table
+from refdata import ROOT
 import study_cases
 from study_cases import drop_key, set_key
 
@@ -101,7 +98,7 @@ class Run:
             if os.path.exists(failed):
                 digests.append(open(failed).read())
                 continue
-            digests.append(hashlib.sha256(open(os.path.join(out, self.case.series), "rb").read()).hexdigest())
+            digests.append(hashlib.sha256(open(os.path.join(out, self.case.series_file), "rb").read()).hexdigest())
         if len(set(digests)) != 1:
             sys.exit(f"{self.case.key}/{self.name}: the results differ between thread counts {threads}")
 

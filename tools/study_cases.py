@@ -79,9 +79,15 @@ def drop_key(text, section, key):
     return "\n".join(out)
 
 
+def artificial_only():
+    """α 0, 0.05 and 0.1 without a laminar term (the cases whose scene has none)."""
+    return [("alpha_0", '"none"'), ("alpha_0.05", "{ artificial = 0.05 }"),
+            ("alpha_0.1", "{ artificial = 0.1 }")]
+
+
 class Case:
     key = ""
-    series = "probes.csv"  # the file that must be equal on every thread count
+    series_file = "probes.csv"  # the file that must be equal on every thread count
     execute = staticmethod(run_scene)
     extra = ""  # appended to the shipped scene (probes the study needs)
     end_time = None
@@ -194,9 +200,7 @@ position = [0.04, 0.46]
                 "speed": "largest spurious speed at mid-depth and near the surface's corner over the last second, in % of √(g d)"}
     primary = "pressure"
 
-    def viscosities(self):
-        return [("alpha_0", '"none"'), ("alpha_0.05", "{ artificial = 0.05 }"),
-                ("alpha_0.1", "{ artificial = 0.1 }")]
+    viscosities = staticmethod(artificial_only)
 
     def diffusions(self):
         return [("delta_molteni", "{ delta = 0.1 }"), ("delta_fourtakas", '{ delta = 0.1, form = "fourtakas" }')]
@@ -242,9 +246,10 @@ class StandingWave(Case):
     title = "Standing wave in a closed basin, k d = π (tests/data/study/standing_wave.toml)"
     scene = "tests/data/study/standing_wave.toml"
     execute = host_runner("standing_wave")
-    series = "series.csv"
+    series_file = "series.csv"
     length, length_name = 0.5, "d"
     depth = 0.5
+    basin_length = 0.5  # the first mode's wavelength is twice it
     ladder = [10, 20, 40, 80]
     block_levels = 3
     shipped = {"ratio": 20, "h_over_dx": 1.33}
@@ -252,9 +257,7 @@ class StandingWave(Case):
                 "loss": "amplitude lost per period (linear inviscid theory: none)"}
     primary = "loss"
 
-    def viscosities(self):
-        return [("alpha_0", '"none"'), ("alpha_0.05", "{ artificial = 0.05 }"),
-                ("alpha_0.1", "{ artificial = 0.1 }")]
+    viscosities = staticmethod(artificial_only)
 
     def diffusions(self):
         return [("delta_none", '"none"'), ("delta_molteni", "{ delta = 0.1 }")]
@@ -262,7 +265,7 @@ class StandingWave(Case):
     def errors(self, d):
         col = series(d)
         t, a = col["time"], col["amplitude"]
-        k = math.pi / 0.5
+        k = math.pi / self.basin_length
         omega = math.sqrt(G * k * math.tanh(k * self.depth))
         zeros = [t[i] - a[i] * (t[i + 1] - t[i]) / (a[i + 1] - a[i])
                  for i in range(len(a) - 1) if a[i] * a[i + 1] < 0 or (a[i] == 0 and i > 0)]
@@ -289,7 +292,7 @@ class TaylorGreen(Case):
     title = "Taylor–Green vortex, Re = 100 (tests/data/study/taylor_green.toml, t = 1 s)"
     scene = "tests/data/study/taylor_green.toml"
     execute = host_runner("taylor_green")
-    series = "series.csv"
+    series_file = "series.csv"
     length, length_name = 1.0, "L"
     depth = 1.0
     presets = False  # the presets are for free-surface scenes, their length a depth
