@@ -13,9 +13,15 @@
 # excluded. Wall-clock ratios on this shared machine spread by ±10 % between sittings;
 # instruction counts repeat to a few in 10⁵ (SIM = 0.02: about 8 minutes).
 #
+# With CASE=wave the blocks of the wave channel instead: scenes/wave_channel.toml at
+# dx = 0.01 in a 3 m channel (6000 particles) stripped to a bare channel (inviscid, no
+# density diffusion, the left wall at the water's end, no paddle, zone or gauges), then with
+# the paddle (first and second order, with active absorption), the damping zone, the 31
+# gauges, and as shipped at that dx and length.
+#
 #   scripts/bench_features.sh [SIM [THREADS [ROUNDS]]]        # 0.2 1 3
-#   BASE=/path/to/old/houle scripts/bench_features.sh ...
-#   COUNT=1 [BASE=...] scripts/bench_features.sh 0.02
+#   BASE=/path/to/old/houle [BASE_VARIANTS=bare] scripts/bench_features.sh ...
+#   COUNT=1 [BASE=...] [CASE=wave] scripts/bench_features.sh 0.02
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sim=${1:-0.2}
@@ -25,6 +31,34 @@ cargo build --release --quiet --bin houle
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cp target/release/houle "$dir/houle"
+case=${CASE:-dam}
+if [ "$case" = wave ]; then
+python3 - scenes/wave_channel.toml "$dir" <<'PY'
+import re, sys
+shipped = open(sys.argv[1]).read()
+shipped = shipped.replace("dx = 0.005", "dx = 0.01").replace("max = [5.0, 0.4]", "max = [3.0, 0.4]")
+shipped = shipped.replace("max = [5.0, 0.2]", "max = [3.0, 0.2]")
+head = shipped.split("[wavemaker]")[0].rstrip() + "\n"
+bare = re.sub(r"(?m)^viscosity = .*$", 'viscosity = "none"', head)
+bare = re.sub(r"(?m)^density_diffusion = .*$", 'density_diffusion = "none"', bare)
+bare = bare.replace("min = [-0.02, 0.0]", "min = [0.0, 0.0]")
+out = "\n[output]\nprobe_interval = 0.01\n"
+paddle = '\n[wavemaker]\nmotion = "regular"\namplitude = 0.005\nfrequency = 1.224\n'
+piston = bare.replace("min = [0.0, 0.0]\nmax = [3.0, 0.4]", "min = [-0.02, 0.0]\nmax = [3.0, 0.4]")
+variants = {
+    "bare": bare + out,
+    "wavemaker": piston + paddle + "order = 1\n" + out,
+    "wavemaker_order2": piston + paddle + "order = 2\n" + out,
+    "absorption": piston + paddle + "absorption = true\n" + out,
+    "damping": bare + "\n[damping]\nx_start = 2.08\nstrength = 10.0\n" + out,
+    "gauges": bare + '\n[[probe]]\nname = "g"\nkind = "elevation"\nx = { start = 0.5, spacing = 0.05, count = 31 }\n' + out,
+    "shipped": shipped,
+}
+for name, t in variants.items():
+    open(f"{sys.argv[2]}/{name}.toml", "w").write(t)
+PY
+names=(bare wavemaker wavemaker_order2 absorption damping gauges shipped)
+else
 python3 - scenes/dam_break.toml "$dir" <<'PY'
 import re, sys
 shipped = open(sys.argv[1]).read()
@@ -55,10 +89,12 @@ for name, t in variants.items():
 PY
 names=(bare artificial_viscosity laminar_viscosity delta_molteni delta_fourtakas no_slip_bed
        probe_pressure probe_velocity probe_elevation probe_front plate shipped)
+fi
 runs=()
 for n in "${names[@]}"; do runs+=("$n:$dir/houle"); done
 if [ -n "${BASE:-}" ]; then
-    runs+=("bare (BASE):$BASE" "shipped (BASE):$BASE")
+    # a build older than the shipped scene's keys runs the bare scene only: BASE_VARIANTS=bare
+    for v in ${BASE_VARIANTS:-bare shipped}; do runs+=("$v (BASE):$BASE"); done
 fi
 if [ "${COUNT:-0}" = 1 ]; then
     half=$(awk -v t="$sim" 'BEGIN { print t / 2 }')
