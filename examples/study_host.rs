@@ -148,19 +148,7 @@ fn run(a: Args) -> Result<(), String> {
         rows.push(field.row(&sim));
     }
     let el = started.elapsed().as_secs_f64();
-    let st = sim.stats();
-    let n = sim.particle_count() as f64;
-    let work = format!(
-        "time = {}\nparticles = {}\nsteps = {}\nevaluations = {}\npair_interactions = {}\n\
-         mean_neighbours = {:.3}\nthreads = {}\nwall_seconds = {el:.3}\n",
-        sim.time(),
-        sim.particle_count(),
-        st.steps,
-        st.evaluations,
-        st.pair_interactions,
-        st.pair_interactions as f64 / (n * st.evaluations as f64).max(1.0),
-        rayon::current_num_threads()
-    );
+    let work = houle::work::Work::of(&sim, el).to_toml("study_host");
     let write = |name: &str, text: String| {
         std::fs::File::create(a.out.join(name))
             .and_then(|mut f| f.write_all(text.as_bytes()))

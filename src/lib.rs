@@ -25,6 +25,7 @@ pub mod solver;
 pub mod terms;
 pub mod vtk;
 pub mod wavemaker;
+pub mod work;
 
 pub use error::{HouleError, Result};
 pub use scene::Scene;

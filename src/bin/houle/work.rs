@@ -3,33 +3,18 @@
 
 use crate::host;
 use houle::Simulation;
+use houle::work::Work;
 use std::path::Path;
 
 /// The work of a run, summed over ranks.
-struct Work {
-    particles: u64,
-    steps: u64,
-    evaluations: u64,
-    pairs: u64,
-    reflections: u64,
-}
-
-impl Work {
-    fn of(sim: &Simulation, host: Option<&host::Host>) -> Work {
-        let st = sim.stats();
-        let sum = |v: u64| host.map_or(v, |h| h.sum(v));
-        Work {
-            particles: sum(sim.particle_count() as u64),
-            steps: st.steps,
-            evaluations: st.evaluations,
-            pairs: sum(st.pair_interactions),
-            reflections: sum(st.wall_reflections),
-        }
-    }
-
-    /// Neighbours inside the support per particle and force evaluation.
-    fn mean_neighbours(&self) -> f64 {
-        self.pairs as f64 / (self.particles as f64 * self.evaluations as f64).max(1.0)
+fn work_of(sim: &Simulation, host: Option<&host::Host>, el: f64) -> Work {
+    let sum = |v: u64| host.map_or(v, |h| h.sum(v));
+    let w = Work::of(sim, el);
+    Work {
+        particles: sum(w.particles),
+        pair_interactions: sum(w.pair_interactions),
+        wall_reflections: sum(w.wall_reflections),
+        ..w
     }
 }
 
@@ -42,32 +27,18 @@ pub fn write(
     el: f64,
     dir: &Path,
 ) -> Result<(), String> {
-    let w = Work::of(sim, host);
-    let (rank, ranks) = sim.rank();
-    if rank != 0 {
+    let w = work_of(sim, host, el);
+    if sim.rank().0 != 0 {
         return Ok(());
     }
-    let text = format!(
-        "# houle run: the work and wall time of this run (docs/SCENE.md, \"Outputs\")\n\
-         time = {}\nparticles = {}\nsteps = {}\nevaluations = {}\npair_interactions = {}\n\
-         mean_neighbours = {:.3}\nwall_reflections = {}\nthreads = {}\nranks = {ranks}\n\
-         wall_seconds = {el:.3}\n",
-        sim.time(),
-        w.particles,
-        w.steps,
-        w.evaluations,
-        w.pairs,
-        w.mean_neighbours(),
-        w.reflections,
-        rayon::current_num_threads(),
-    );
     let path = dir.join("work.toml");
-    std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    std::fs::write(&path, w.to_toml("houle run"))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
 /// The last line on stderr (rank 0): particles, steps, wall time and throughput.
 pub fn summary(sim: &Simulation, host: Option<&host::Host>, el: f64, dir: &Path) {
-    let w = Work::of(sim, host);
+    let w = work_of(sim, host, el);
     let (rank, ranks) = sim.rank();
     if rank == 0 {
         eprintln!(
@@ -80,8 +51,8 @@ pub fn summary(sim: &Simulation, host: Option<&host::Host>, el: f64, dir: &Path)
             },
             sim.time(),
             w.steps,
-            w.reflections,
-            w.pairs as f64 / el.max(1e-9),
+            w.wall_reflections,
+            w.pair_interactions as f64 / el.max(1e-9),
             dir.join("probes.csv").display()
         );
     }
