@@ -10,7 +10,7 @@
 #                                    # settings at the two coarsest dx, on 2 threads, into
 #                                    # out/study/STUDY_quick.md; fails when a preset's error
 #                                    # is above what docs/SCENE.md promises
-# Further arguments go to tools/study.py (--cases mm,db,hs,sw,tg, --threads 1,2, --cached, ...).
+# Further arguments go to tools/study.py (--cases mm,db,hs,sw,tg,wc, --threads 1,2, --cached, ...).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --bin houle --example study_host

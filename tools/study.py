@@ -3,7 +3,7 @@
 reference cases, caches every run under out/study/CASE/RUN/, and writes the tables
 (docs/STUDY.md, or --report FILE) and the Pareto plots (docs/img/study_*.png).
 
-    python3 tools/study.py [--quick] [--cases mm,db,hs,sw,tg] [--threads 1,2]
+    python3 tools/study.py [--quick] [--cases mm,db,hs,sw,tg,wc] [--threads 1,2]
                            [--report FILE] [--no-plots] [--check]
 
 The grid, from each case's shipped settings: the dx ladder (halving) × kernel × h/dx block
@@ -134,16 +134,17 @@ def grid(case, quick):
             for h in hs:
                 t = set_key(set_key(text, "numerics", "kernel", f'"{kernel}"'), "numerics", "h_over_dx", h)
                 add("block", f"r{ratio:g}_{kernel}_{h:g}", t, f"{case.length_name}/dx = {ratio:g}, {kernel}, h/dx = {h:g}")
+    one = case.one_at_a_time
     if not quick:
-        for integ, cfls in CFL.items():
+        for integ, cfls in CFL.items() if "integrator" in one else []:
             for c in cfls:
                 t = set_key(set_key(base, "numerics", "integrator", f'"{integ}"'), "numerics", "cfl", c)
                 add("one", f"{integ}_cfl{c:g}", t, f"{integ}, CFL {c:g}")
-        for name, text, settings in case.sound_speeds(base):
+        for name, text, settings in case.sound_speeds(base) if "sound_speed" in one else []:
             add("one", name, text, settings)
-        for name, visc in case.viscosities():
+        for name, visc in case.viscosities() if "viscosity" in one else []:
             add("one", name, set_key(base, "numerics", "viscosity", visc), f"viscosity {visc}")
-        for name, diff in case.diffusions():
+        for name, diff in case.diffusions() if "diffusion" in one else []:
             add("one", name, set_key(base, "numerics", "density_diffusion", diff), f"δ-SPH {diff}")
     for p in PRESETS if case.presets else []:
         t = base
@@ -170,13 +171,17 @@ def main():
     ap.add_argument("--cached", action="store_true", help="report the cached runs only, run nothing")
     ap.add_argument("--reverse", action="store_true", help="run the grid from its end (a second process)")
     ap.add_argument("--groups", default="block,one,preset", help="which runs: block, one, preset")
+    ap.add_argument("--only", help="run only these runs (names, comma-separated)")
     a = ap.parse_args()
     threads = [int(t) for t in a.threads.split(",")]
     cases = [study_cases.CASES[k] for k in a.cases.split(",")]
+    if a.quick:
+        cases = [c for c in cases if c.quick]
     results = {}
     for case in cases:
         groups = a.groups.split(",")
-        runs = [Run(case, n, t, g, s) for g, n, t, s in grid(case, a.quick) if g in groups]
+        runs = [Run(case, n, t, g, s) for g, n, t, s in grid(case, a.quick) if g in groups
+                and (a.only is None or n in a.only.split(","))]
         if a.list:
             for r in runs:
                 print(case.key, r.group, r.name, "cached" if r.cached(threads) else "")

@@ -92,6 +92,9 @@ class Case:
     extra = ""  # appended to the shipped scene (probes the study needs)
     end_time = None
     presets = True  # the presets are run on this case (preset_length = depth)
+    quick = True  # in the CI grid (--quick)
+    # the one-at-a-time families run at the shipped dx
+    one_at_a_time = ("integrator", "sound_speed", "viscosity", "diffusion")
 
     def scene_text(self):
         text = open(os.path.join(ROOT, self.scene)).read().rstrip("\n") + "\n" + self.extra
@@ -318,4 +321,69 @@ class TaylorGreen(Case):
         return {"umax": 100 * (col["umax"][-1] / col["umax_exact"][-1] - 1), "l1": 100 * col["l1"][-1]}
 
 
-CASES = {c.key: c() for c in [MartinMoyce, Buchner, Hydrostatic, StandingWave, TaylorGreen]}
+def harmonic(t, y, omega):
+    """The first harmonic's complex amplitude of y(t) (least squares on 1, cos, sin)."""
+    n = len(t)
+    rows = [(1.0, math.cos(omega * ti), math.sin(omega * ti)) for ti in t]
+    m = [[sum(r[i] * r[j] for r in rows) for j in range(3)] for i in range(3)]
+    b = [sum(r[i] * yi for r, yi in zip(rows, y)) for i in range(3)]
+    # Gaussian elimination on the 3 × 3 normal equations
+    for i in range(3):
+        for j in range(i + 1, 3):
+            f = m[j][i] / m[i][i]
+            m[j] = [a - f * c for a, c in zip(m[j], m[i])]
+            b[j] -= f * b[i]
+    x = [0.0] * 3
+    for i in reversed(range(3)):
+        x[i] = (b[i] - sum(m[i][j] * x[j] for j in range(i + 1, 3))) / m[i][i]
+    assert n >= 3
+    return complex(x[1], -x[2])
+
+
+class WaveChannel(Case):
+    """tests/data/study/wave_channel.toml: the seed's 1.224 Hz wave in a 3.2 m channel; the
+    mean height over L..2L against Biésel's piston transfer function, and the height lost
+    per wavelength (the log-slope along 16 gauges over L/2..2L; linear inviscid theory:
+    none)."""
+    key = "wc"
+    title = "Wave channel, 1.224 Hz (tests/data/study/wave_channel.toml, 3.2 m, to 8.95 s)"
+    scene = "tests/data/study/wave_channel.toml"
+    length, length_name = 0.2, "d"
+    depth = 0.2
+    ladder = [5, 10, 20, 40]
+    block_levels = 0  # the kernel × h/dx block is the other cases'
+    one_at_a_time = ("viscosity",)
+    quick = False  # its presets at depth/dx 40 cost more than the CI grid's 4 minutes
+    shipped = {"ratio": 20, "h_over_dx": 1.33}
+    frequency, amplitude, gauges = 1.224, 0.005, 16
+    window = (5.68, 8.95)
+    measures = {"height": "mean first-harmonic height over the gauges from L to 2L against Biésel (12.98 mm)",
+                "decay": "height lost per wavelength along the 16 gauges from L/2 to 2L (linear inviscid theory: none)"}
+    primary = "height"
+
+    def viscosities(self):
+        return [("alpha_0", '"none"'), ("alpha_0.003", "{ artificial = 0.003 }"),
+                ("alpha_0.03", "{ artificial = 0.03 }")]
+
+    def errors(self, d):
+        h = self.depth
+        omega = 2 * math.pi * self.frequency
+        k = omega * omega / G
+        for _ in range(50):
+            th = math.tanh(k * h)
+            k -= (G * k * th - omega ** 2) / (G * th + G * k * h * (1 - th * th))
+        wavelength = 2 * math.pi / k
+        biesel = 2 * self.amplitude * 2 * (math.cosh(2 * k * h) - 1) / (math.sinh(2 * k * h) + 2 * k * h)
+        col = read_probes(os.path.join(d, "probes.csv"))
+        t0, t1 = self.window
+        idx = [i for i, t in enumerate(col["time"]) if t0 - 1e-9 <= t <= t1 + 1e-9]
+        t = [col["time"][i] for i in idx]
+        heights = [2 * abs(harmonic(t, [col[f"g_{g}"][i] for i in idx], omega)) for g in range(self.gauges)]
+        xs = [wavelength / 2 + g * wavelength / 10 for g in range(self.gauges)]
+        upper = heights[5:]
+        per_length = slope([(x, math.log(hh)) for x, hh in zip(xs, heights)])
+        return {"height": 100 * (sum(upper) / len(upper) / biesel - 1),
+                "decay": 100 * (1 - math.exp(per_length * wavelength))}
+
+
+CASES = {c.key: c() for c in [MartinMoyce, Buchner, Hydrostatic, StandingWave, TaylorGreen, WaveChannel]}
