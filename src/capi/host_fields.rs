@@ -4,6 +4,27 @@
 use super::ffi::{Failure, boundary};
 use super::{houle_sim, houle_status, sim_mut};
 
+/// The host's buffer `ptr` of `len` doubles, named `name` in the messages.
+///
+/// # Safety
+/// `ptr` is NULL or holds `len` readable doubles that outlive the returned slice.
+unsafe fn host_values<'a>(ptr: *const f64, len: i64, name: &str) -> Result<&'a [f64], Failure> {
+    if ptr.is_null() {
+        return Err(Failure::new(
+            houle_status::HOULE_ERR_NULL_ARGUMENT,
+            format!("{name} is NULL"),
+        ));
+    }
+    let n = usize::try_from(len).map_err(|_| {
+        Failure::new(
+            houle_status::HOULE_ERR_INVALID_ARGUMENT,
+            format!("len = {len}: must be >= 0"),
+        )
+    })?;
+    // SAFETY: the caller's contract.
+    Ok(unsafe { std::slice::from_raw_parts(ptr, n) })
+}
+
 /// Sets the fluid particles' velocities (m/s) from the host buffer `uv` of `len` doubles,
 /// laid out as houle_get_velocities gives them (dim values per particle, interleaved, in
 /// houle_get_ids order; on an MPI simulation each rank gives its own particles'). Before
@@ -26,20 +47,8 @@ pub unsafe extern "C" fn houle_set_velocities(
     boundary("houle_set_velocities", || {
         // SAFETY: the caller's contract.
         let h = unsafe { sim_mut(sim) }?;
-        if uv.is_null() {
-            return Err(Failure::new(
-                houle_status::HOULE_ERR_NULL_ARGUMENT,
-                "uv is NULL",
-            ));
-        }
-        let n = usize::try_from(len).map_err(|_| {
-            Failure::new(
-                houle_status::HOULE_ERR_INVALID_ARGUMENT,
-                format!("len = {len}: must be >= 0"),
-            )
-        })?;
         // SAFETY: the caller's contract: uv holds len readable doubles.
-        let values = unsafe { std::slice::from_raw_parts(uv, n) };
+        let values = unsafe { host_values(uv, len, "uv") }?;
         h.mutate(|s| s.set_velocities(values))
     })
 }
@@ -74,20 +83,8 @@ pub unsafe extern "C" fn houle_set_positions(
     boundary("houle_set_positions", || {
         // SAFETY: the caller's contract.
         let h = unsafe { sim_mut(sim) }?;
-        if x.is_null() {
-            return Err(Failure::new(
-                houle_status::HOULE_ERR_NULL_ARGUMENT,
-                "x is NULL",
-            ));
-        }
-        let n = usize::try_from(len).map_err(|_| {
-            Failure::new(
-                houle_status::HOULE_ERR_INVALID_ARGUMENT,
-                format!("len = {len}: must be >= 0"),
-            )
-        })?;
         // SAFETY: the caller's contract: x holds len readable doubles.
-        let values = unsafe { std::slice::from_raw_parts(x, n) };
+        let values = unsafe { host_values(x, len, "x") }?;
         h.mutate(|s| s.set_positions(values))
     })
 }

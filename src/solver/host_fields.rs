@@ -13,28 +13,18 @@ impl<const D: usize> Solver<D> {
     /// rank's are, and nothing changes anywhere). With Verlet the next step is a corrective
     /// Euler step (the previous step's state no longer belongs to this one).
     pub fn set_velocities(&mut self, uv: &[f64]) -> Result<()> {
-        let n = self.s.len();
-        let local = if uv.len() != D * n {
-            Err(format!(
-                "uv has {} values; this rank has {n} particles in {D}D: it needs {}",
-                uv.len(),
-                D * n
-            ))
-        } else if let Some(i) = uv.iter().position(|u| !u.is_finite()) {
-            Err(format!(
-                "uv[{i}] = {} (particle {}, component {}): must be a finite number",
-                uv[i],
-                self.ids[i / D] >> GHOST_BITS,
-                i % D
-            ))
-        } else {
-            Ok(())
-        };
-        if self.comm.max(if local.is_err() { 1.0 } else { 0.0 }) > 0.0 {
-            return Err(HouleError::InvalidArgument(local.err().unwrap_or_else(
-                || "another rank's velocities were refused; nothing changed".into(),
-            )));
-        }
+        let local = self.per_particle("uv", uv).and_then(|()| {
+            match uv.iter().position(|u| !u.is_finite()) {
+                Some(i) => Err(format!(
+                    "uv[{i}] = {} (particle {}, component {}): must be a finite number",
+                    uv[i],
+                    self.ids[i / D] >> GHOST_BITS,
+                    i % D
+                )),
+                None => Ok(()),
+            }
+        });
+        self.agree(local, "velocities")?;
         for (v, u) in self.s.v.iter_mut().zip(uv.chunks_exact(D)) {
             *v = Vect::<D>::from_column_slice(u);
         }
@@ -42,9 +32,31 @@ impl<const D: usize> Solver<D> {
         self.halo_of_s.set(false);
         Ok(())
     }
-}
 
-impl<const D: usize> Solver<D> {
+    /// Whether `values` holds D values per particle of this rank.
+    fn per_particle(&self, name: &str, values: &[f64]) -> std::result::Result<(), String> {
+        let n = self.s.len();
+        if values.len() == D * n {
+            return Ok(());
+        }
+        Err(format!(
+            "{name} has {} values; this rank has {n} particles in {D}D: it needs {}",
+            values.len(),
+            D * n
+        ))
+    }
+
+    /// The ranks' verdicts on host values, agreed (collective): if one rank refused its
+    /// values, every rank refuses, with its own message or one naming another rank.
+    fn agree(&self, local: std::result::Result<(), String>, what: &str) -> Result<()> {
+        if self.comm.max(if local.is_err() { 1.0 } else { 0.0 }) > 0.0 {
+            return Err(HouleError::InvalidArgument(local.err().unwrap_or_else(
+                || format!("another rank's {what} were refused; nothing changed"),
+            )));
+        }
+        Ok(())
+    }
+
     /// Sets this rank's particles' positions from the host: `x` holds D values per particle,
     /// in the order of `ids` (collective: if one rank's values are refused, every rank's
     /// are, and nothing changes anywhere). A position must be finite, inside the tank (on a
@@ -56,14 +68,7 @@ impl<const D: usize> Solver<D> {
     /// particle placed in another rank's slab moves to it: read `ids` again after the
     /// call. With Verlet the next step is a corrective Euler step.
     pub fn set_positions(&mut self, x: &[f64]) -> Result<()> {
-        let n = self.s.len();
-        let local = if x.len() != D * n {
-            Err(format!(
-                "x has {} values; this rank has {n} particles in {D}D: it needs {}",
-                x.len(),
-                D * n
-            ))
-        } else {
+        let local = self.per_particle("x", x).and_then(|()| {
             x.chunks_exact(D)
                 .enumerate()
                 .find_map(|(i, c)| {
@@ -79,12 +84,8 @@ impl<const D: usize> Solver<D> {
                         self.ids[i] >> GHOST_BITS
                     ))
                 })
-        };
-        if self.comm.max(if local.is_err() { 1.0 } else { 0.0 }) > 0.0 {
-            return Err(HouleError::InvalidArgument(local.err().unwrap_or_else(
-                || "another rank's positions were refused; nothing changed".into(),
-            )));
-        }
+        });
+        self.agree(local, "positions")?;
         if let Some(msg) = self.wall_warning(x) {
             if self.scene.numerics.strict {
                 return Err(HouleError::InvalidArgument(format!(
