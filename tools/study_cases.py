@@ -8,6 +8,7 @@ import subprocess
 import sys
 
 from refdata import ROOT, interp, read_probes, read_table
+import wave_heights
 
 G = 9.81
 HOULE = os.environ.get("HOULE_BIN", os.path.join(ROOT, "target/release/houle"))
@@ -321,25 +322,6 @@ class TaylorGreen(Case):
         return {"umax": 100 * (col["umax"][-1] / col["umax_exact"][-1] - 1), "l1": 100 * col["l1"][-1]}
 
 
-def harmonic(t, y, omega):
-    """The first harmonic's complex amplitude of y(t) (least squares on 1, cos, sin)."""
-    n = len(t)
-    rows = [(1.0, math.cos(omega * ti), math.sin(omega * ti)) for ti in t]
-    m = [[sum(r[i] * r[j] for r in rows) for j in range(3)] for i in range(3)]
-    b = [sum(r[i] * yi for r, yi in zip(rows, y)) for i in range(3)]
-    # Gaussian elimination on the 3 × 3 normal equations
-    for i in range(3):
-        for j in range(i + 1, 3):
-            f = m[j][i] / m[i][i]
-            m[j] = [a - f * c for a, c in zip(m[j], m[i])]
-            b[j] -= f * b[i]
-    x = [0.0] * 3
-    for i in reversed(range(3)):
-        x[i] = (b[i] - sum(m[i][j] * x[j] for j in range(i + 1, 3))) / m[i][i]
-    assert n >= 3
-    return complex(x[1], -x[2])
-
-
 class WaveChannel(Case):
     """tests/data/study/wave_channel.toml: the seed's 1.224 Hz wave in a 3.2 m channel; the
     mean height over L..2L against Biésel's piston transfer function, and the height lost
@@ -368,17 +350,15 @@ class WaveChannel(Case):
     def errors(self, d):
         h = self.depth
         omega = 2 * math.pi * self.frequency
-        k = omega * omega / G
-        for _ in range(50):
-            th = math.tanh(k * h)
-            k -= (G * k * th - omega ** 2) / (G * th + G * k * h * (1 - th * th))
+        k = wave_heights.wavenumber(omega, h, G)
         wavelength = 2 * math.pi / k
-        biesel = 2 * self.amplitude * 2 * (math.cosh(2 * k * h) - 1) / (math.sinh(2 * k * h) + 2 * k * h)
+        biesel = 2 * self.amplitude * wave_heights.biesel(k, h)
         col = read_probes(os.path.join(d, "probes.csv"))
         t0, t1 = self.window
         idx = [i for i, t in enumerate(col["time"]) if t0 - 1e-9 <= t <= t1 + 1e-9]
         t = [col["time"][i] for i in idx]
-        heights = [2 * abs(harmonic(t, [col[f"g_{g}"][i] for i in idx], omega)) for g in range(self.gauges)]
+        heights = [2 * math.hypot(*wave_heights.fit(t, [col[f"g_{g}"][i] for i in idx], omega)[1:3])
+                   for g in range(self.gauges)]
         xs = [wavelength / 2 + g * wavelength / 10 for g in range(self.gauges)]
         upper = heights[5:]
         per_length = slope([(x, math.log(hh)) for x, hh in zip(xs, heights)])
