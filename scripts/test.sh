@@ -17,6 +17,8 @@ cargo test --release
 # against the bound docs/SCENE.md promises (docs/STUDY.md; about 3 minutes)
 bash scripts/study.sh --quick
 bash scripts/test_embedding.sh   # also installs OpenMPI and libclang when missing
-# the MPI decomposition: lint with the feature on, then bitwise equality with serial runs
+# the MPI decomposition: lint with the feature on, then bitwise equality with serial runs,
+# the latter in the target directory of CMake's MPI build (CMakeLists.txt: target/mpi),
+# where test_embedding.sh has just built the library with the feature: built once, not twice
 cargo clippy --release --all-targets --features mpi -- -D warnings
-cargo test --release --features mpi --test mpi
+CARGO_TARGET_DIR=target/mpi cargo test --release --features mpi --test mpi

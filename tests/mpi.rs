@@ -33,7 +33,13 @@ fn mpi_check() -> PathBuf {
                 .status()
                 .expect("cargo build");
             assert!(st.success(), "building examples/mpi_check failed");
-            Path::new(ROOT).join("target/release/examples/mpi_check")
+            // this test runs from <target dir>/release/deps: the example lies beside it, in
+            // whichever target directory (CARGO_TARGET_DIR) the run uses
+            let exe = std::env::current_exe().expect("the test's own path");
+            exe.parent()
+                .and_then(Path::parent)
+                .expect("<target dir>/release")
+                .join("examples/mpi_check")
         })
         .clone()
 }
