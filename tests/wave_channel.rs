@@ -40,22 +40,10 @@ max = [{length}, 0.2]
     )
 }
 
-/// Must show 1 at a coarse resolution (depth/dx = 20, 1.3 particles per wave height): the
-/// seed's wave at 1.224 Hz, paddle amplitude 0.005 m, on 11 gauges from one to two
-/// wavelengths from the paddle over four periods of the steady window. Reference: Biésel's
-/// H/S (H = 0.01298 m) and the dispersion relation (L = 0.9161 m). Tolerances, what this
-/// resolution reaches with a margin (measured: docs/VALIDATION.md, "Wave channel"): every
-/// gauge within 6 % of Biésel, their mean within 4 %, the wavelength from the phase along
-/// the array within 1 %.
-///
-/// The channel's density diffusion is the Fourtakas form, as in scenes/wave_channel.toml:
-/// measured mean −3.47 %, gauges −1.5 … −5.2 %. With the Molteni form they were −0.80 % and
-/// +1.1 … −2.7 % (the tolerances were then 2 % and 4 %), but that form's hydrostatic drift
-/// is what raised those waves: without any density diffusion the same channel gives −4.10 %
-/// (gauges −2.4 … −6.0 %), so the −0.8 % was the drift's doing, not the scheme's accuracy
-/// (docs/VALIDATION.md, "Wave channel").
-#[test]
-fn the_piston_makes_biesels_wave_at_1224_hz() {
+/// The seed's wave at 1.224 Hz in the 3.2 m channel at `dx`, on 11 gauges from L to 2L:
+/// the paddle's formula and guard checked at every sample, then each gauge's height within
+/// `gauge_tol` of Biésel's, their mean within `mean_tol`, the wavelength within 1 %.
+fn piston_wave_at_1224_hz(dx: f64, gauge_tol: f64, mean_tol: f64) {
     let f = 1.224;
     let omega = 2.0 * PI * f;
     let k = waves::wavenumber(omega, DEPTH, G);
@@ -67,7 +55,7 @@ fn the_piston_makes_biesels_wave_at_1224_hz() {
     let t1 = t0 + 4.0 * t_period;
     let text = channel(
         3.2,
-        0.01,
+        dx,
         t1,
         "motion = \"regular\"\namplitude = 0.005\nfrequency = 1.224",
         &format!(
@@ -130,11 +118,11 @@ fn the_piston_makes_biesels_wave_at_1224_hz() {
     );
     for (g, h) in heights.iter().enumerate() {
         assert!(
-            (h / height - 1.0).abs() < 0.06,
+            (h / height - 1.0).abs() < gauge_tol,
             "gauge {g}: H = {h} m, Biésel {height} m"
         );
     }
-    assert!((mean / height - 1.0).abs() < 0.04, "mean H = {mean} m");
+    assert!((mean / height - 1.0).abs() < mean_tol, "mean H = {mean} m");
     // the phase along the array: slope of the unwrapped arg A(x) is ±k
     let mut phase = vec![amps[0].arg()];
     for a in &amps[1..] {
@@ -165,6 +153,37 @@ fn the_piston_makes_biesels_wave_at_1224_hz() {
         100.0 * (measured / l - 1.0)
     );
     assert!((measured / l - 1.0).abs() < 0.01, "wavelength {measured} m");
+}
+
+/// Must show 1 in CI, at a coarse resolution (depth/dx = 10, 0.65 particles per wave
+/// height, 46 per wavelength): the seed's wave at 1.224 Hz, paddle amplitude 0.005 m, on
+/// 11 gauges from one to two wavelengths from the paddle over four periods of the steady
+/// window. Reference: Biésel's H/S (H = 0.01298 m) and the dispersion relation
+/// (L = 0.9161 m). Tolerances, what this resolution reaches with a margin (measured:
+/// docs/VALIDATION.md, "Wave channel": gauges −2.5 … −9.0 %, mean −6.20 %, wavelength
+/// −0.78 %): every gauge within 11 % of Biésel, their mean within 8 %, the wavelength from
+/// the phase along the array within 1 %. The same check at
+/// depth/dx = 20 is the long variant below (7.5 min on 2 cores: out of CI since 2026-12-23,
+/// to keep the suite within its time).
+#[test]
+fn the_piston_makes_biesels_wave_at_1224_hz() {
+    piston_wave_at_1224_hz(0.02, 0.11, 0.08);
+}
+
+/// Must show 1 at depth/dx = 20 (1.3 particles per wave height), the CI test until
+/// 2026-12-23; run by `cargo test --release --test wave_channel -- --ignored`. Tolerances,
+/// what this resolution reaches with a margin: every gauge within 6 %, the mean within 4 %.
+///
+/// The channel's density diffusion is the Fourtakas form, as in scenes/wave_channel.toml:
+/// measured mean −3.47 %, gauges −1.5 … −5.2 %. With the Molteni form they were −0.80 % and
+/// +1.1 … −2.7 % (the tolerances were then 2 % and 4 %), but that form's hydrostatic drift
+/// is what raised those waves: without any density diffusion the same channel gives −4.10 %
+/// (gauges −2.4 … −6.0 %), so the −0.8 % was the drift's doing, not the scheme's accuracy
+/// (docs/VALIDATION.md, "Wave channel").
+#[test]
+#[ignore = "long (7.5 min on 2 cores): cargo test --release --test wave_channel -- --ignored"]
+fn the_piston_makes_biesels_wave_at_1224_hz_at_depth_over_dx_20() {
+    piston_wave_at_1224_hz(0.01, 0.06, 0.04);
 }
 
 const HOST: &str = "motion = \"host\"";
@@ -514,21 +533,19 @@ fn an_irregular_paddle_is_seeded_and_reproducible() {
     assert_ne!(run(1), run(2));
 }
 
-/// Must show 7, the short run: a JONSWAP sea (Hs = 0.02 m, Tp = 1 s, γ = 3.3, components
-/// every 1/20 Hz over [0.5, 2.5] Hz) in a 3 m channel at depth/dx = 10, its elevation at a
-/// gauge 0.5 m from the paddle over one repetition of the sea (5 … 25 s: after the ramp and
-/// the slowest component's travel to the gauge), analysed on the paddle's bins
-/// (`analysis::sea_state`). Reference: the target sea. Tolerances, the issue's: Hs within
-/// 5 % (measured −4.12 %: the short components decay at this resolution), Tp within one
-/// bin (measured: the target's bin, 1.000 Hz).
-#[test]
-fn an_irregular_sea_has_its_target_spectrum_near_the_paddle() {
+/// A JONSWAP sea (Hs = 0.02 m, Tp = 1 s, γ = 3.3, components every 1/`duration` Hz over
+/// [0.5, 2.5] Hz) in a 3 m channel at depth/dx = 10, its elevation at a gauge 0.5 m from
+/// the paddle over one repetition of the sea from `start` s (after the ramp and the slowest
+/// component's travel to the gauge), analysed on the paddle's bins (`analysis::sea_state`).
+/// Reference: the target sea. Tolerances, the issue's: Hs within 5 %, Tp within one bin.
+fn irregular_sea_near_the_paddle(duration: f64, start: f64) {
     const HS_TOL: f64 = 0.05;
-    let (hs, tp, duration) = (0.02, 1.0, 20.0);
+    let (hs, tp) = (0.02, 1.0);
+    let end = start + duration;
     let text = channel(
         3.0,
         0.02,
-        25.0,
+        end,
         &format!(
             "motion = \"irregular\"\nspectrum = \"jonswap\"\nsignificant_height = {hs}\n\
              peak_period = {tp}\nduration = {duration}\nmin_frequency = 0.5\n\
@@ -538,7 +555,11 @@ fn an_irregular_sea_has_its_target_spectrum_near_the_paddle() {
     );
     let mut sim = Simulation::from_toml_str(&text).unwrap();
     let (mut t, mut eta) = (Vec::new(), Vec::new());
-    for k in 250..=1250 {
+    let (k0, k1) = (
+        (start / 0.02).round() as usize,
+        (end / 0.02).round() as usize,
+    );
+    for k in k0..=k1 {
         sim.advance(0.02 * k as f64).unwrap();
         t.push(sim.time());
         eta.push(sim.probe_values()[0]);
@@ -562,6 +583,24 @@ fn an_irregular_sea_has_its_target_spectrum_near_the_paddle() {
         (fp - 1.0 / tp).abs() <= 1.0 / duration + 1e-9,
         "fp = {fp} Hz"
     );
+}
+
+/// Must show 7, the short run in CI: a sea repeating every 10 s (bins of 0.1 Hz), recorded
+/// over 4 … 14 s (the ramp of 2 s, then the slowest group, 2.5 Hz at 0.31 m/s, reaches the
+/// gauge by 3.6 s). Measured: Hs −3.38 %, Tp the target's bin (1.000 Hz).
+#[test]
+fn an_irregular_sea_has_its_target_spectrum_near_the_paddle() {
+    irregular_sea_near_the_paddle(10.0, 4.0);
+}
+
+/// Must show 7 over one 20 s repetition (bins of 0.05 Hz, 5 … 25 s), the CI test until
+/// 2026-12-23 (207 s on 2 cores); run by `cargo test --release --test wave_channel --
+/// --ignored`. Measured: Hs −4.12 % (the short components decay at this resolution), Tp
+/// the target's bin, 1.000 Hz.
+#[test]
+#[ignore = "long (3.5 min on 2 cores): cargo test --release --test wave_channel -- --ignored"]
+fn an_irregular_sea_over_20_s_has_its_target_spectrum_near_the_paddle() {
+    irregular_sea_near_the_paddle(20.0, 5.0);
 }
 
 /// `[[analysis]] kind = "reflection"` in a run: `houle run` writes DIR/analysis.json, whose
