@@ -180,15 +180,16 @@ houle_status houle_set_velocities(houle_sim *sim, const double *uv, int64_t len)
  * the first step or between steps. A position must be inside the tank (a wall, an open
  * face or a corner counts as inside; along a periodic axis [min, max)), ahead of the
  * piston and not inside a plate. Each particle keeps its velocity and its density (moved
- * far from its depth, its pressure goes with it). A particle within dx/4 of a wall adds a
- * warning (houle_warning_count; a mirror wall expects its first layer dx/2 from it), or
+ * far from its depth, its pressure goes with it). A particle within dx/4 of a wall or a
+ * plate adds a warning (houle_warning_count; a mirror wall or plate face expects its
+ * first layer dx/2 from it), or
  * with `numerics.strict = true` is refused. On an MPI simulation a particle placed in
  * another rank's slab moves to that rank: call houle_particle_count and houle_get_ids
  * again. With the Verlet integrator the next step is a corrective Euler step.
  * Errors, with the state unchanged: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT
  * (len < 0, len not particle_count * dim, a value that is NaN or infinite, a position
  * outside the tank, behind the piston or inside a plate, a particle within dx/4 of a wall
- * with numerics.strict — the message names its index, the particle and why; on an MPI
+ * or a plate with numerics.strict — the message names its index, the particle and why; on an MPI
  * simulation every rank fails if one rank's values are refused), HOULE_ERR_PANIC.
  * Collective on an MPI simulation.
  *
@@ -610,15 +611,16 @@ houle_status houle_set_velocities(houle_sim *sim, const double *uv, int64_t len)
  * the first step or between steps. A position must be inside the tank (a wall, an open
  * face or a corner counts as inside; along a periodic axis [min, max)), ahead of the
  * piston and not inside a plate. Each particle keeps its velocity and its density (moved
- * far from its depth, its pressure goes with it). A particle within dx/4 of a wall adds a
- * warning (houle_warning_count; a mirror wall expects its first layer dx/2 from it), or
+ * far from its depth, its pressure goes with it). A particle within dx/4 of a wall or a
+ * plate adds a warning (houle_warning_count; a mirror wall or plate face expects its
+ * first layer dx/2 from it), or
  * with `numerics.strict = true` is refused. On an MPI simulation a particle placed in
  * another rank's slab moves to that rank: call houle_particle_count and houle_get_ids
  * again. With the Verlet integrator the next step is a corrective Euler step.
  * Errors, with the state unchanged: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT
  * (len < 0, len not particle_count * dim, a value that is NaN or infinite, a position
  * outside the tank, behind the piston or inside a plate, a particle within dx/4 of a wall
- * with numerics.strict — the message names its index, the particle and why; on an MPI
+ * or a plate with numerics.strict — the message names its index, the particle and why; on an MPI
  * simulation every rank fails if one rank's values are refused), HOULE_ERR_PANIC.
  * Collective on an MPI simulation.
  *

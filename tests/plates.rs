@@ -500,3 +500,54 @@ fn a_stream_along_a_plate_in_a_periodic_channel_keeps_out_of_it() {
     // the stream still flows (nothing stops it but the plate)
     assert!(mean_u > 0.05, "mean u {mean_u}");
 }
+
+/// The host-positions guardrail sees plates too (docs/SCENE.md, "Limits"): the still
+/// tank's lattice leaves its first layer dx/2 from each plate face and warns of nothing; a
+/// particle moved onto the plate's top face, or onto its corner, is within dx/4 of the
+/// plate, and `set_positions` warns naming it (with `numerics.strict`: refused, nothing
+/// changed). Inside the plate, a position is refused as before.
+#[test]
+fn a_particle_set_on_a_plate_face_warns_naming_the_plate() {
+    let place = |text: &str, to: [f64; 2]| {
+        let mut sim = Simulation::from_toml_str(text).unwrap();
+        let mut x = sim.positions().to_vec();
+        let i = (0..x.len() / 2)
+            .min_by(|&a, &b| {
+                let d = |i: usize| (x[2 * i] - to[0]).powi(2) + (x[2 * i + 1] - to[1]).powi(2);
+                d(a).total_cmp(&d(b))
+            })
+            .unwrap();
+        x[2 * i..2 * i + 2].copy_from_slice(&to);
+        let r = sim.set_positions(&x);
+        (sim, r)
+    };
+    let text = still_tank();
+    let mut sim = Simulation::from_toml_str(&text).unwrap();
+    let same = sim.positions().to_vec();
+    sim.set_positions(&same).unwrap();
+    assert!(sim.warnings().is_empty(), "{:?}", sim.warnings());
+    for to in [[0.425, 0.15], [0.3, 0.15], [0.55, 0.1402]] {
+        let (sim, r) = place(&text, to);
+        r.unwrap();
+        assert!(
+            sim.warnings()
+                .iter()
+                .any(|w| w.contains("1 particle(s) within dx/4") && w.contains("plate \"plate\"")),
+            "at {to:?}: {:?}",
+            sim.warnings()
+        );
+        let (sim, r) = place(
+            &text.replacen("[numerics]\n", "[numerics]\nstrict = true\n", 1),
+            to,
+        );
+        let e = r.unwrap_err().to_string();
+        assert!(e.contains("strict") && e.contains("plate \"plate\""), "{e}");
+        assert_eq!(sim.positions(), same.as_slice(), "refused: nothing changed");
+    }
+    let (_, r) = place(&text, [0.425, 0.145]);
+    assert!(
+        r.unwrap_err()
+            .to_string()
+            .contains("inside plate \"plate\"")
+    );
+}

@@ -90,9 +90,9 @@ impl<const D: usize> PlateBox<D> {
         (0..D).all(|k| x[k] > self.min[k] && x[k] < self.max[k])
     }
 
-    /// Distance from x to the box (0 inside).
+    /// Squared distance from x to the box (0 inside).
     #[inline(always)]
-    fn distance2(&self, x: &Vect<D>) -> f64 {
+    pub(crate) fn distance2(&self, x: &Vect<D>) -> f64 {
         let mut d2 = 0.0;
         for k in 0..D {
             let e = (self.min[k] - x[k]).max(x[k] - self.max[k]).max(0.0);

@@ -63,10 +63,10 @@ impl<const D: usize> Solver<D> {
     /// wall, an open face or a corner is inside; along a periodic axis [min, max)), ahead of
     /// the piston and not inside a plate. Each particle keeps its velocity and density (a
     /// host that moves particles far, or permutes them, sets the velocities to match; the
-    /// density stays the particle's). A particle within dx/4 of a wall warns (the guardrail
-    /// `wall_warning`; with `numerics.strict` the positions are refused). Under MPI a
-    /// particle placed in another rank's slab moves to it: read `ids` again after the
-    /// call. With Verlet the next step is a corrective Euler step.
+    /// density stays the particle's). A particle within dx/4 of a wall or a plate warns
+    /// (the guardrail `wall_warning`; with `numerics.strict` the positions are refused).
+    /// Under MPI a particle placed in another rank's slab moves to it: read `ids` again
+    /// after the call. With Verlet the next step is a corrective Euler step.
     pub fn set_positions(&mut self, x: &[f64]) -> Result<()> {
         let local = self.per_particle("x", x).and_then(|()| {
             x.chunks_exact(D)
@@ -137,21 +137,31 @@ impl<const D: usize> Solver<D> {
     }
 
     /// The guardrail on host positions (collective): particles closer than dx/4 to a
-    /// mirror wall (or the piston). A mirror wall expects its first layer dx/2 from it, its
+    /// mirror wall (or the piston) or to a plate (a face, an edge or a corner). A mirror wall expects its first layer dx/2 from it, its
     /// ghosts dx/2 behind; a particle much closer overlaps its own ghost and the start
     /// sends pressure waves through the water (docs/VALIDATION.md, "Extremes").
     fn wall_warning(&self, x: &[f64]) -> Option<String> {
         let near = 0.25 * self.scene.numerics.dx;
         let walls = &self.walls.walls;
+        let plates = &self.walls.plates.boxes;
+        // the distance to each wall, then to each plate (its faces, edges and corners)
+        let distances = |c: &[f64]| {
+            let v = Vect::<D>::from_column_slice(c);
+            walls
+                .iter()
+                .map(|w| (c[w.axis] - w.pos).abs())
+                .chain(plates.iter().map(move |b| b.distance2(&v).sqrt()))
+                .collect::<Vec<f64>>()
+        };
         let (mut count, mut nearest, mut which) = (0u64, f64::INFINITY, 0usize);
         for c in x.chunks_exact(D) {
-            for (w, wall) in walls.iter().enumerate() {
-                let d = (c[wall.axis] - wall.pos).abs();
-                if d < nearest {
-                    (nearest, which) = (d, w);
+            let d = distances(c);
+            for (w, &dw) in d.iter().enumerate() {
+                if dw < nearest {
+                    (nearest, which) = (dw, w);
                 }
             }
-            count += u64::from(walls.iter().any(|w| (c[w.axis] - w.pos).abs() < near));
+            count += u64::from(d.iter().any(|&dw| dw < near));
         }
         let mut n = [count];
         self.comm.sum_u64(&mut n);
@@ -160,6 +170,10 @@ impl<const D: usize> Solver<D> {
         }
         let nearest_all = -self.comm.max(-nearest);
         let side = |w: usize| {
+            if w >= walls.len() {
+                let name = self.scene.plate.get(w - walls.len());
+                return format!("plate {:?}", name.map_or("", |p| p.name.as_str()));
+            }
             let wall = &walls[w];
             let names = ["x", "y", "z"];
             let end = if wall.max_side { "max" } else { "min" };
@@ -177,7 +191,7 @@ impl<const D: usize> Solver<D> {
         }) as usize;
         let at = format!(", {}", side(which));
         Some(format!(
-            "set_positions: {} particle(s) within dx/4 = {near} m of a wall (the nearest {nearest_all:e} m{at}): a mirror wall expects its first layer dx/2 from it; closer, a particle overlaps its own ghost and the start sends pressure waves through the water (a still tank started with its first layer on the bed settles with the bed pressure 51 % low: docs/VALIDATION.md, \"Extremes\")",
+            "set_positions: {} particle(s) within dx/4 = {near} m of a wall or a plate (the nearest {nearest_all:e} m{at}): a mirror wall or plate face expects its first layer dx/2 from it; closer, a particle overlaps its own ghost and the start sends pressure waves through the water (a still tank started with its first layer on the bed settles with the bed pressure 51 % low: docs/VALIDATION.md, \"Extremes\")",
             n[0]
         ))
     }
