@@ -13,9 +13,10 @@ export CARGO_TERM_COLOR=never
 [ -n "${HOULE_FONT:-}" ] || ensure_files test /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf=fonts-dejavu-core
 cargo fmt --check
 cargo clippy --release --all-targets -- -D warnings
-# The library compiles in one codegen unit (Cargo.toml), on one core for most of its
-# 5-6 minutes: the MPI build of it (CMake's, in target/mpi: test_embedding.sh's MPI half
-# and tests/mpi.rs use it) compiles meanwhile on the other core. HOULE_TEST_MPI=0: no MPI.
+# The library compiles in one codegen unit (Cargo.toml): alone, as in CMake's MPI build,
+# it keeps one core busy for 5-6 minutes and the other idle. So the MPI build of it
+# (CMake's, in target/mpi: test_embedding.sh's MPI half and tests/mpi.rs use it) compiles
+# here, beside cargo test's build. HOULE_TEST_MPI=0: no MPI.
 mpi_prebuild=
 if [ "${HOULE_TEST_MPI:-1}" != 0 ]; then
     ensure_tools test mpicc=libopenmpi-dev,openmpi-bin,libclang-dev mpiexec=openmpi-bin
