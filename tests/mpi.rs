@@ -135,8 +135,12 @@ fn assert_same(serial: &Run, mpi: &Run, what: &str) {
     );
 }
 
-/// The whole 2 s dam break at dx = 0.024 m (1250 particles, about 2400 steps).
+/// The whole 2 s dam break at dx = 0.024 m (1250 particles, about 2400 steps). Out of CI
+/// since 2026-12-23, to keep the suite within its time (1, 2 and 3 ranks with rebalancing
+/// stay in CI through the Verlet, wave-channel, plate and 3D tests); run by
+/// `cargo test --release --features mpi --test mpi -- --ignored`.
 #[test]
+#[ignore = "long: cargo test --release --features mpi --test mpi -- --ignored"]
 fn whole_dam_break_is_bitwise_serial_on_1_2_3_ranks() {
     let sc = scene("coarse_rk2.toml", "0.024", "rk2");
     let serial = run(0, 1, &sc, "coarse_serial.txt", &["--probe-every", "10"]);

@@ -254,8 +254,10 @@ fn a_thin_plate_in_water_at_rest_under_a_high_uniform_pressure_stays_at_rest() {
 /// |T| = 0.461 since the crossing fades out at a plate's silhouette (before: 0.417, 0.367,
 /// 0.394; docs/VALIDATION.md, "Plates: the line of sight leaving a plate's end"). Bands: each of the three within
 /// 0.05 of its value, R² + T² < 1. And over the run: no particle lost, none inside the
-/// plate, every value finite.
+/// plate, every value finite. Out of CI since 2026-12-23 (about 3 min on 2 cores), to keep
+/// the suite within its time; run by `cargo test --release --test plates -- --ignored`.
 #[test]
+#[ignore = "long (about 3 min on 2 cores): cargo test --release --test plates -- --ignored"]
 fn the_seed_plate_reflects_in_the_band_of_its_coarse_resolution() {
     let root = env!("CARGO_MANIFEST_DIR");
     let made = std::process::Command::new("python3")

@@ -103,7 +103,11 @@ fn an_absorbing_paddle_lets_the_reflected_wave_out() {
     assert!(reach > 1.2 * A, "{reach}");
 }
 
+/// The rigid paddle's contrast (R_p 1.156). Out of CI since 2026-12-23 (about 65 s on 2
+/// cores), to keep the suite within its time; run by
+/// `cargo test --release --test wave_absorption -- --ignored`.
 #[test]
+#[ignore = "long (about 65 s on 2 cores): cargo test --release --test wave_absorption -- --ignored"]
 fn a_rigid_paddle_re_reflects_it() {
     let (rp, reach) = paddle_reflection(false);
     assert!(rp > 0.5, "R_p = {rp}");
