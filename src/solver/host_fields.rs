@@ -137,9 +137,10 @@ impl<const D: usize> Solver<D> {
     }
 
     /// The guardrail on host positions (collective): particles closer than dx/4 to a
-    /// mirror wall (or the piston) or to a plate (a face, an edge or a corner). A mirror wall expects its first layer dx/2 from it, its
-    /// ghosts dx/2 behind; a particle much closer overlaps its own ghost and the start
-    /// sends pressure waves through the water (docs/VALIDATION.md, "Extremes").
+    /// mirror wall (or the piston) or to a plate (a face, an edge or a corner). A mirror
+    /// wall expects its first layer dx/2 from it, its ghosts dx/2 behind; a particle much
+    /// closer overlaps its own ghost and the start sends pressure waves through the water
+    /// (docs/VALIDATION.md, "Extremes").
     fn wall_warning(&self, x: &[f64]) -> Option<String> {
         let near = 0.25 * self.scene.numerics.dx;
         let walls = &self.walls.walls;
