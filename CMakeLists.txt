@@ -308,33 +308,43 @@ if(HOULE_WITH_FORTRAN)
     FIXTURES_REQUIRED "wave_host_c;wave_host_f")
 endif()
 
-# The MPI hosts under mpiexec on 2 and 3 ranks, each compared bit for bit with the serial
-# runner; the MPI fault test; too low a thread level. Label `mpi` (ctest -L mpi pulls in
-# the runner_dam_break fixture too).
+# The MPI hosts under mpiexec, each compared bit for bit with the serial runner: the C host
+# on 3 ranks and the Fortran host on 2 (without Fortran, the C host on 2 and 3), so that
+# both languages and both rank counts run, each dam break once (about 50 s each on 2
+# cores); HOULE_MPI_TEST_ALL_RANKS=ON runs each host on 2 and 3. Then the MPI fault test
+# and too low a thread level. Label `mpi` (ctest -L mpi pulls in the runner_dam_break
+# fixture too).
+option(HOULE_MPI_TEST_ALL_RANKS "ctest: each MPI host on 2 and 3 ranks" OFF)
 if(HOULE_WITH_MPI)
   set(_mpi_tests "")
-  set(_mpi_examples c:mpi_dam_break)
+  # each entry: language, host program, ranks
+  set(_mpi_examples c:mpi_dam_break:3)
   if(HOULE_WITH_FORTRAN)
-    list(APPEND _mpi_examples fortran:mpi_dam_break_f)
+    list(APPEND _mpi_examples fortran:mpi_dam_break_f:2)
+  endif()
+  if(HOULE_MPI_TEST_ALL_RANKS OR NOT HOULE_WITH_FORTRAN)
+    list(APPEND _mpi_examples c:mpi_dam_break:2)
+  endif()
+  if(HOULE_MPI_TEST_ALL_RANKS AND HOULE_WITH_FORTRAN)
+    list(APPEND _mpi_examples fortran:mpi_dam_break_f:3)
   endif()
   foreach(_ex IN LISTS _mpi_examples)
     string(REPLACE ":" ";" _ex "${_ex}")
     list(GET _ex 0 _lang)
     list(GET _ex 1 _target)
-    foreach(_np 2 3)
-      set(_name mpi_${_lang}_dam_break_np${_np})
-      set(_csv "${_agree}/${_name}.csv")
-      add_test(NAME ${_name}
-        COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${_np} ${_houle_mpiexec_flags}
-                ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${_target}> ${MPIEXEC_POSTFLAGS}
-                "${HOULE_SCENE}" "${_csv}" 0.001 ${HOULE_TEST_END_TIME})
-      set_tests_properties(${_name} PROPERTIES FIXTURES_SETUP ${_name}_csv PROCESSORS ${_np})
-      add_test(NAME agreement_${_name}_runner
-        COMMAND compare_csv "${_agree}/rust/probes.csv" "${_csv}" 0)
-      set_tests_properties(agreement_${_name}_runner PROPERTIES
-        FIXTURES_REQUIRED "runner_csv;${_name}_csv")
-      list(APPEND _mpi_tests ${_name} agreement_${_name}_runner)
-    endforeach()
+    list(GET _ex 2 _np)
+    set(_name mpi_${_lang}_dam_break_np${_np})
+    set(_csv "${_agree}/${_name}.csv")
+    add_test(NAME ${_name}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${_np} ${_houle_mpiexec_flags}
+              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${_target}> ${MPIEXEC_POSTFLAGS}
+              "${HOULE_SCENE}" "${_csv}" 0.001 ${HOULE_TEST_END_TIME})
+    set_tests_properties(${_name} PROPERTIES FIXTURES_SETUP ${_name}_csv PROCESSORS ${_np})
+    add_test(NAME agreement_${_name}_runner
+      COMMAND compare_csv "${_agree}/rust/probes.csv" "${_csv}" 0)
+    set_tests_properties(agreement_${_name}_runner PROPERTIES
+      FIXTURES_REQUIRED "runner_csv;${_name}_csv")
+    list(APPEND _mpi_tests ${_name} agreement_${_name}_runner)
   endforeach()
   foreach(_np 2 3)
     add_test(NAME mpi_c_faults_np${_np}

@@ -3,7 +3,7 @@
 # the C API tests, the header checks (C99, C++), the C and Fortran examples against the
 # Rust runner, valgrind runs of the C programs, the Fortran module tests, and a downstream
 # find_package(houle) consumer. Then a second build with the MPI layer (-DHOULE_WITH_MPI=ON,
-# the Cargo feature `mpi`): the C and Fortran MPI examples on 2 and 3 ranks against the
+# the Cargo feature `mpi`): the C MPI example on 3 ranks and the Fortran one on 2 against the
 # runner, bit for bit, the MPI fault tests (ctest label `mpi`), and the C and Fortran API
 # tests and the find_package consumer once more against the MPI-enabled library (labels
 # `api`, `consumer`). Installs the Debian packages it needs when a tool is missing (as
