@@ -16,12 +16,14 @@
 # With CASE=wave the blocks of the wave channel instead: scenes/wave_channel.toml at
 # dx = 0.01 in a 3 m channel (6000 particles) stripped to a bare channel (inviscid, no
 # density diffusion, the left wall at the water's end, no paddle, zone or gauges), then with
-# the paddle (first and second order, with active absorption), the damping zone, the 31
-# gauges, and as shipped at that dx and length.
+# the paddle (first and second order, with active absorption, with a wavemaker probe),
+# the damping zone, the 31 gauges, and as shipped at that dx and length. The dam break's
+# variants include a plate, and the plate with a force probe.
 #
 #   scripts/bench_features.sh [SIM [THREADS [ROUNDS]]]        # 0.2 1 3
 #   BASE=/path/to/old/houle [BASE_VARIANTS=bare] scripts/bench_features.sh ...
 #   COUNT=1 [BASE=...] [CASE=wave] scripts/bench_features.sh 0.02
+#   VARIANTS="plate probe_force" ...   # a subset (bare always runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 sim=${1:-0.2}
@@ -50,6 +52,8 @@ variants = {
     "wavemaker": piston + paddle + "order = 1\n" + out,
     "wavemaker_order2": piston + paddle + "order = 2\n" + out,
     "absorption": piston + paddle + "absorption = true\n" + out,
+    "probe_wavemaker": piston + paddle + "order = 1\n"
+        + '\n[[probe]]\nname = "paddle"\nkind = "wavemaker"\n' + out,
     "damping": bare + "\n[damping]\nx_start = 2.08\nstrength = 10.0\n" + out,
     "gauges": bare + '\n[[probe]]\nname = "g"\nkind = "elevation"\nx = { start = 0.5, spacing = 0.05, count = 31 }\n' + out,
     "shipped": shipped,
@@ -57,7 +61,7 @@ variants = {
 for name, t in variants.items():
     open(f"{sys.argv[2]}/{name}.toml", "w").write(t)
 PY
-names=(bare wavemaker wavemaker_order2 absorption damping gauges shipped)
+names=(bare wavemaker wavemaker_order2 absorption probe_wavemaker damping gauges shipped)
 else
 python3 - scenes/dam_break.toml "$dir" <<'PY'
 import re, sys
@@ -82,13 +86,19 @@ variants = {
     "probe_elevation": bare + '\n[[probe]]\nname = "eta"\nkind = "elevation"\nx = 0.6\n' + out,
     "probe_front": bare + '\n[[probe]]\nname = "front"\nkind = "front"\n' + out,
     "plate": bare + '\n[[plate]]\nname = "plate"\nmin = [2.4, 0.3]\nmax = [2.448, 0.324]\n' + out,
+    "probe_force": bare + '\n[[plate]]\nname = "plate"\nmin = [2.4, 0.3]\nmax = [2.448, 0.324]\n'
+        + '\n[[probe]]\nname = "f"\nkind = "force"\nplate = "plate"\n' + out,
     "shipped": shipped,
 }
 for name, t in variants.items():
     open(f"{sys.argv[2]}/{name}.toml", "w").write(t)
 PY
 names=(bare artificial_viscosity laminar_viscosity delta_molteni delta_fourtakas no_slip_bed
-       probe_pressure probe_velocity probe_elevation probe_front plate shipped)
+       probe_pressure probe_velocity probe_elevation probe_front plate probe_force shipped)
+fi
+# VARIANTS="bare plate probe_force": only these (bare is always run: the ratios need it)
+if [ -n "${VARIANTS:-}" ]; then
+    names=(bare $(tr ' ' '\n' <<<"$VARIANTS" | grep -vx bare || true))
 fi
 runs=()
 for n in "${names[@]}"; do runs+=("$n:$dir/houle"); done
