@@ -19,6 +19,8 @@ bash scripts/study.sh --quick
 bash scripts/test_embedding.sh   # also installs OpenMPI and libclang when missing
 # the MPI decomposition: lint with the feature on, then bitwise equality with serial runs,
 # the latter in the target directory of CMake's MPI build (CMakeLists.txt: target/mpi),
-# where test_embedding.sh has just built the library with the feature: built once, not twice
+# where test_embedding.sh has just built the library with the feature: built once, not twice.
+# One test at a time: each runs up to 3 ranks, and two side by side put 6 busy-polling
+# ranks on 2 cores (the 12 tests, one sitting, 2026-12-24: 389 s two at a time, 260 s one at a time)
 cargo clippy --release --all-targets --features mpi -- -D warnings
-CARGO_TARGET_DIR=target/mpi cargo test --release --features mpi --test mpi
+CARGO_TARGET_DIR=target/mpi cargo test --release --features mpi --test mpi -- --test-threads=1

@@ -212,14 +212,17 @@ fn verlet_is_bitwise_serial_on_3_ranks_with_rebalancing() {
     assert!(worst_imbalance(&m.stderr) <= 1.05);
 }
 
-/// The shipped scene (5000 particles) past the impact on the right wall, with rayon
-/// threads inside each rank.
+/// The shipped scene (5000 particles) through the column's collapse, its particles
+/// crossing the slab boundary as the surge spreads and the rebalancing moves it, with
+/// rayon threads inside each rank. To 0.3 s (about 87 s to 0.6 s on 2 cores; the
+/// impact on the right wall, at 0.61 s, is in the ctest MPI dam breaks, to 0.7 s, and in
+/// the ignored whole dam break).
 #[test]
 fn shipped_dam_break_is_bitwise_serial_on_2_ranks_of_2_threads() {
     let sc = Path::new(ROOT).join("scenes/dam_break.toml");
     let args = [
         "--end-time",
-        "0.6",
+        "0.3",
         "--probe-every",
         "5",
         "--rebalance",
