@@ -25,6 +25,9 @@ fn check<const D: usize>(seed0: u64) {
 /// `check`, or with `plate` a thin plate across the middle of the tank (2D: pairs cut by
 /// it drop out; the brute force asks `Neighborhood::weight` of every pair).
 fn check_with<const D: usize>(seed0: u64, plate: bool) {
+    // the cube's side: 0.2 m in 3D (10³ particles: the brute force is quadratic, 0.3 m took
+    // 30 s), 0.3 m in 2D; 992 of the 3D cube's 1000 particles are within a support of a wall
+    let side: f64 = if D == 3 { 0.2 } else { 0.3 };
     let walls = if D == 2 {
         r#"["left", "right", "bottom", "top"]"#
     } else {
@@ -43,14 +46,14 @@ fn check_with<const D: usize>(seed0: u64, plate: bool) {
             g
         },
         vec(0.0),
-        vec(0.3),
+        vec(side),
         {
             let mut u = vec(0.0);
             u[0] = 0.7;
             u
         },
         vec(0.0),
-        vec(0.3),
+        vec(side),
         if plate {
             "[[plate]]\nname = \"p\"\nmin = [0.08, 0.14]\nmax = [0.2, 0.16]\n"
         } else {
@@ -75,7 +78,7 @@ fn check_with<const D: usize>(seed0: u64, plate: bool) {
     let kg = Vect::<D>::from_column_slice(&scene_h.hydrostatic_density_gradient());
     let mass = 1000.0 * dx.powi(D as i32);
     let mut seed = seed0;
-    let n_side = (0.3 / dx) as usize;
+    let n_side = (side / dx).round() as usize;
     let mut x = Vec::new();
     let mut v = Vec::new();
     let mut rho = Vec::new();
@@ -107,7 +110,7 @@ fn check_with<const D: usize>(seed0: u64, plate: bool) {
     let mut hi = [0.0; D];
     for k in 0..D {
         lo[k] = -support;
-        hi[k] = 0.3 + support;
+        hi[k] = side + support;
     }
     const NU: f64 = 0.05;
     for combo in 0..32u32 {
