@@ -64,17 +64,13 @@ fn generate() -> String {
     let mut config =
         cbindgen::Config::from_file(root().join("cbindgen.toml")).expect("cbindgen.toml parses");
     config.after_includes = Some(version_macros());
-    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("src/capi"))
-        .expect("src/capi exists")
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "rs"))
-        .collect();
-    files.sort();
-    let mut builder = cbindgen::Builder::new().with_config(config);
-    for f in &files {
-        builder = builder.with_src(f);
-    }
-    let bindings = builder.generate().expect("cbindgen generates the header");
+    // mod.rs only: cbindgen follows its `mod` declarations into the other files, in the
+    // order they are declared (each file given as well would declare its functions twice)
+    let bindings = cbindgen::Builder::new()
+        .with_config(config)
+        .with_src(root().join("src/capi/mod.rs"))
+        .generate()
+        .expect("cbindgen generates the header");
     let mut out = Vec::new();
     bindings.write(&mut out);
     String::from_utf8(out).expect("the header is UTF-8")
@@ -153,9 +149,14 @@ fn version_macros_match_cargo_toml() {
     assert_eq!(env!("CARGO_PKG_VERSION"), full);
 }
 
-/// Names of the functions the header declares (`... houle_x(`).
+/// Names of the functions the header declares (`... houle_x(`), once each.
 fn header_functions(header: &str) -> BTreeSet<String> {
-    let mut out = BTreeSet::new();
+    header_declarations(header).into_iter().collect()
+}
+
+/// Names of the functions the header declares, in its order, as often as declared.
+fn header_declarations(header: &str) -> Vec<String> {
+    let mut out = Vec::new();
     for line in header.lines() {
         let t = line.trim_start();
         if t.starts_with('*') || t.starts_with("/*") || t.starts_with('#') {
@@ -166,11 +167,24 @@ fn header_functions(header: &str) -> BTreeSet<String> {
             if let Some(name) = before.split([' ', '*']).next_back()
                 && name.starts_with("houle_")
             {
-                out.insert(name.to_string());
+                out.push(name.to_string());
             }
         }
     }
     out
+}
+
+#[test]
+fn header_declares_each_function_once() {
+    let header = read("include/houle.h");
+    let names = header_declarations(&header);
+    let mut seen = BTreeSet::new();
+    let twice: Vec<&String> = names.iter().filter(|n| !seen.insert(*n)).collect();
+    assert!(
+        twice.is_empty(),
+        "include/houle.h declares {twice:?} more than once"
+    );
+    assert!(names.len() >= 40, "{} functions: {names:?}", names.len());
 }
 
 /// `NAME = VALUE` pairs of the header's houle_status enum.
