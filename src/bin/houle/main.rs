@@ -30,6 +30,7 @@ mod analysis_json;
 mod plate_theory;
 mod plot;
 mod reflect;
+mod sea_state;
 mod work;
 
 /// Houle: weakly-compressible SPH for coastal engineering. Each subcommand has --help.
@@ -56,6 +57,12 @@ enum Command {
     /// Prints the incident and reflected heights and the reflection coefficient (--json:
     /// an object with reflection_coefficient, incident_height, reflected_height).
     Reflect(reflect::ReflectArgs),
+    /// The significant height and peak period of an irregular sea at one gauge.
+    ///
+    /// On the bins of the paddle's periodic sea (every 1/duration Hz): Hs = 4 sqrt(m0) and
+    /// Tp from the largest bin (--json: an object with significant_height, peak_period and
+    /// the bins).
+    SeaState(sea_state::SeaStateArgs),
     /// Draws the time series of a probes.csv into a PNG.
     ///
     /// Every column but time, or those of --columns, against time; the labels need a
@@ -575,6 +582,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Run(args) => run(args),
         Command::Reflect(args) => reflect::run(args),
+        Command::SeaState(args) => sea_state::run(args),
         Command::Plot(args) => plot::run(args),
         Command::PlateTheory(args) => plate_theory::run(args),
     };

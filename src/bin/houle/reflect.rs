@@ -52,9 +52,11 @@ pub struct ReflectArgs {
     json: bool,
 }
 
-/// The columns `names` of a probes.csv, over the rows with START <= time <= END.
-fn records(
+/// The columns `names` of a probes.csv, over the rows with START <= time <= END; `flag`
+/// names the option that gave them, in the messages.
+pub fn records(
     path: &Path,
+    flag: &str,
     names: &[String],
     window: (f64, f64),
 ) -> Result<(Vec<f64>, Vec<Vec<f64>>), String> {
@@ -72,7 +74,7 @@ fn records(
         .iter()
         .map(|n| {
             header.iter().position(|h| h == n).ok_or(format!(
-                "--gauges: no column `{n}` in {} (its columns: {})",
+                "{flag}: no column `{n}` in {} (its columns: {})",
                 path.display(),
                 header[1..].join(", ")
             ))
@@ -169,7 +171,7 @@ pub fn run(a: ReflectArgs) -> Result<(), String> {
             a.gauges.len()
         ));
     }
-    let (t, eta) = records(&a.probes, &a.gauges, (start, end))?;
+    let (t, eta) = records(&a.probes, "--gauges", &a.gauges, (start, end))?;
     let omega = 2.0 * std::f64::consts::PI * a.frequency;
     if t.len() < 3 || t.last().unwrap_or(&start) - t[0] < 2.0 * std::f64::consts::PI / omega {
         return Err(format!(
