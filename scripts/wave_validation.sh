@@ -16,6 +16,10 @@
 # long), and the damping zone's reflection coefficient is measured there by Mansard &
 # Funke (`houle reflect`, gauges 0, 1 and 3: spacings L/10 and 3L/10, far from their
 # singularities). NO_DAMPING=1 removes the damping zone (the channel ends at a wall).
+# ZONE=N makes the damping zone N wavelengths long (damping.x_start = 5 - N L; the
+# default, one wavelength, is the scene's) and STRENGTH=B sets its β (damping.strength, the
+# scene's 10 /s by default); ALPHA=A sets the artificial viscosity (0: none; the scene's
+# 0.01 by default); each adds _zoneN, _betaB, _alphaA to the run's directory.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dx=${1:-0.01}
@@ -27,9 +31,10 @@ freqs=("$@")
 cargo build --release --quiet
 for f in "${freqs[@]}"; do
     out=validation/wave/${kernel}_dx${dx}_f${f}${REFLECTION:+_long}${NO_DAMPING:+_nodamping}
+    out=$out${ZONE:+_zone$ZONE}${STRENGTH:+_beta$STRENGTH}${ALPHA:+_alpha$ALPHA}
     # L, cg and T of linear theory; gauges at L, L + L/10, ..., 2L; the window: the ramp
     # (2T), the front's travel to 2L at cg, two periods more, then four periods
-    read -r start spacing t0 t1 t2 t3 < <(python3 - "$f" <<'PY'
+    read -r start spacing t0 t1 t2 t3 xs < <(python3 - "$f" <<'PY'
 import math, os, sys
 f = float(sys.argv[1]); h, g = 0.2, 9.81
 w = 2 * math.pi * f
@@ -41,9 +46,9 @@ cg = 0.5 * w / k * (1 + 2 * k * h / math.sinh(2 * k * h))
 t0 = 2 * T + 2 * L / cg + 2 * T
 # the zone's entrance at 5 - L (the wall at 5 without the zone): back over the first gauge
 # (at L), two periods, four more
-xs = 5 if os.environ.get("NO_DAMPING") else 5 - L
+xs = 5 if os.environ.get("NO_DAMPING") else 5 - float(os.environ.get("ZONE") or 1) * L
 t2 = 2 * T + (xs + (xs - L)) / cg + 2 * T
-print(f"{L:.6f} {L / 10:.6f} {t0:.4f} {t0 + 4 * T:.4f} {t2:.4f} {t2 + 4 * T:.4f}")
+print(f"{L:.6f} {L / 10:.6f} {t0:.4f} {t0 + 4 * T:.4f} {t2:.4f} {t2 + 4 * T:.4f} {xs:.6f}")
 PY
 )
     end=$t1
@@ -59,6 +64,16 @@ PY
             scenes/wave_channel.toml > "$out/input.toml"
         if [ -n "${NO_DAMPING:-}" ]; then
             sed -i -e '/^\[damping\]/,/^strength/d' "$out/input.toml"
+        fi
+        if [ -n "${ZONE:-}" ]; then
+            sed -i -e "s/^\[damping\]/[damping]\nx_start = $xs/" "$out/input.toml"
+        fi
+        if [ -n "${ALPHA:-}" ]; then
+            if [ "$ALPHA" = 0 ]; then v='"none"'; else v="{ artificial = $ALPHA }"; fi
+            sed -i -e "s/^viscosity = .*/viscosity = $v/" "$out/input.toml"
+        fi
+        if [ -n "${STRENGTH:-}" ]; then
+            sed -i -e "s/^strength = .*/strength = $STRENGTH/" "$out/input.toml"
         fi
         start_s=$(date +%s.%N)
         target/release/houle run "$out/input.toml" --out "$out" --quiet
