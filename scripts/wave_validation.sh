@@ -11,9 +11,9 @@
 # analyses again);
 # each prints its line of the table, and the JSON sits beside probes.csv.
 #
-# With REFLECTION=1 each run goes on until the wave reflected by the damping zone's
-# entrance has come back over the gauges and four more periods have passed (about twice as
-# long), and the damping zone's reflection coefficient is measured there by Mansard &
+# With REFLECTION=1 each run goes on until the wave reflected by the wall behind the
+# damping zone has come back over the gauges and four more periods have passed (about
+# twice as long), and the damping zone's reflection coefficient is measured there by Mansard &
 # Funke (`houle reflect`, gauges 0, 1 and 3: spacings L/10 and 3L/10, far from their
 # singularities). NO_DAMPING=1 removes the damping zone (the channel ends at a wall).
 # ZONE=N makes the damping zone N wavelengths long (damping.x_start = 5 - N L; the
@@ -44,10 +44,12 @@ for _ in range(60):
 L = 2 * math.pi / k; T = 1 / f
 cg = 0.5 * w / k * (1 + 2 * k * h / math.sinh(2 * k * h))
 t0 = 2 * T + 2 * L / cg + 2 * T
-# the zone's entrance at 5 - L (the wall at 5 without the zone): back over the first gauge
-# (at L), two periods, four more
+# the zone's start (x_start; the wall without a zone); the window: the wave reflected by
+# the wall at 5 m, behind the zone, back over the first gauge (at L), two periods, four
+# more, so that the whole zone's reflection is in it (until 2026-12-24 it started from
+# the zone's entrance: at 1.839 Hz 2 s before the wall's reflection came back)
 xs = 5 if os.environ.get("NO_DAMPING") else 5 - float(os.environ.get("ZONE") or 1) * L
-t2 = 2 * T + (xs + (xs - L)) / cg + 2 * T
+t2 = 2 * T + (5 + (5 - L)) / cg + 2 * T
 print(f"{L:.6f} {L / 10:.6f} {t0:.4f} {t0 + 4 * T:.4f} {t2:.4f} {t2 + 4 * T:.4f} {xs:.6f}")
 PY
 )
