@@ -144,6 +144,21 @@ fn unused(key: &str, v: bool, motion: &str) -> Result<()> {
 }
 
 impl WavemakerSpec {
+    /// Irregular: JONSWAP's peak enhancement factor, `gamma` or 3.3.
+    pub fn jonswap_gamma(&self) -> f64 {
+        self.gamma.unwrap_or(3.3)
+    }
+
+    /// Irregular: the band of the components (Hz), `min_frequency` and `max_frequency` or
+    /// 0.5 / peak_period and 2.5 / peak_period (a missing peak_period counts as 1 s).
+    pub fn band(&self) -> (f64, f64) {
+        let tp = self.peak_period.unwrap_or(1.0);
+        (
+            self.min_frequency.unwrap_or(0.5 / tp),
+            self.max_frequency.unwrap_or(2.5 / tp),
+        )
+    }
+
     /// The keys of each motion, each on its own (finite, positive, present, not stray).
     pub fn validate(&self) -> Result<()> {
         let s = self;
@@ -235,9 +250,7 @@ impl WavemakerSpec {
                 {
                     return err(format!("wavemaker.gamma = {g}: must be >= 1"));
                 }
-                let tp = s.peak_period.unwrap_or(1.0);
-                let lo = s.min_frequency.unwrap_or(0.5 / tp);
-                let hi = s.max_frequency.unwrap_or(2.5 / tp);
+                let (lo, hi) = s.band();
                 check_positive("wavemaker.min_frequency", lo)?;
                 check_positive("wavemaker.max_frequency", hi)?;
                 if hi <= lo {

@@ -285,8 +285,7 @@ impl Wavemaker {
                 let hs = spec.significant_height.expect("validated");
                 let tp = spec.peak_period.expect("validated");
                 let duration = spec.duration.expect("validated");
-                let lo = spec.min_frequency.unwrap_or(0.5 / tp);
-                let hi = spec.max_frequency.unwrap_or(2.5 / tp);
+                let (lo, hi) = spec.band();
                 let n = (hi - lo) * duration;
                 if n > MAX_COMPONENTS {
                     return scene_err(format!(
@@ -294,7 +293,7 @@ impl Wavemaker {
                          components (at most {MAX_COMPONENTS}): shorten the duration or the band"
                     ));
                 }
-                let comps = jonswap_components(hs, tp, spec.gamma.unwrap_or(3.3), duration, lo, hi);
+                let comps = jonswap_components(hs, tp, spec.jonswap_gamma(), duration, lo, hi);
                 if comps.is_empty() {
                     return scene_err(format!(
                         "wavemaker: no component between min_frequency = {lo} Hz and \

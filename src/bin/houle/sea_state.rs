@@ -61,14 +61,8 @@ fn scene_sea(probes: &Path) -> Result<WavemakerSpec, String> {
 /// components they hold (a band narrower than the sea is compared with its share).
 fn band_target(w: &WavemakerSpec, duration: f64, lo: f64, hi: f64) -> Option<(f64, f64)> {
     let (hs, tp) = w.significant_height.zip(w.peak_period)?;
-    let comps = jonswap_components(
-        hs,
-        tp,
-        w.gamma.unwrap_or(3.3),
-        w.duration?,
-        w.min_frequency.unwrap_or(0.5 / tp),
-        w.max_frequency.unwrap_or(2.5 / tp),
-    );
+    let (sea_lo, sea_hi) = w.band();
+    let comps = jonswap_components(hs, tp, w.jonswap_gamma(), w.duration?, sea_lo, sea_hi);
     // the bins of analysis::sea_state: k / duration for k from ceil(lo T) to floor(hi T)
     let (first, last) = ((lo * duration).ceil(), (hi * duration).floor());
     let inside = |f: f64| (first..=last).contains(&(f * duration).round());
@@ -110,13 +104,7 @@ pub fn run(a: SeaStateArgs) -> Result<(), String> {
         .ok_or("--duration: needed (the scene gives none)")?;
     let (lo, hi) = match (band, &sea) {
         (Some(b), _) => b,
-        (None, Some(w)) => {
-            let tp = w.peak_period.unwrap_or(1.0);
-            (
-                w.min_frequency.unwrap_or(0.5 / tp),
-                w.max_frequency.unwrap_or(2.5 / tp),
-            )
-        }
+        (None, Some(w)) => w.band(),
         (None, None) => return Err("--band: needed (the scene gives none)".into()),
     };
     let gauge = std::slice::from_ref(&a.gauge);
