@@ -7,9 +7,10 @@ Reads DIR/probes.csv and DIR/scene.toml (the runner's copy). For every gauge col
 `prefix_i` of the scene's elevation array it fits c + a cos wt + b sin wt over the window
 (least squares; use whole periods) and prints the height H = 2 sqrt(a^2 + b^2); the
 wavelength is 2 pi / k with k the slope of the unwrapped phase along the array (least
-squares). The references: Biesel's piston transfer function H/S = 2 (cosh 2kh - 1) /
-(sinh 2kh + 2kh) with the scene's stroke, and the linear dispersion relation
-w^2 = g k tanh kh (Newton). Standard library only (no numpy).
+squares); the decay is the height lost per (theory's) wavelength L along the array,
+1 - exp(L s) with s the least-squares slope of ln H. The references: Biesel's piston
+transfer function H/S = 2 (cosh 2kh - 1) / (sinh 2kh + 2kh) with the scene's stroke, and
+the linear dispersion relation w^2 = g k tanh kh (Newton). Standard library only (no numpy).
 """
 import argparse, csv, json, math, sys, tomllib
 
@@ -92,6 +93,9 @@ def analyse(run, frequency, window, prefix="g"):
     n = len(xs)
     mx, mp = sum(xs) / n, sum(ph) / n
     slope = sum((x - mx) * (p - mp) for x, p in zip(xs, ph)) / sum((x - mx) ** 2 for x in xs)
+    lh = [math.log(gg["height"]) for gg in gauges]
+    ml = sum(lh) / n
+    log_slope = sum((x - mx) * (v - ml) for x, v in zip(xs, lh)) / sum((x - mx) ** 2 for x in xs)
     return {
         "frequency": frequency,
         "depth": depth,
@@ -102,6 +106,7 @@ def analyse(run, frequency, window, prefix="g"):
         "mean_height": sum(gg["height"] for gg in gauges) / n,
         "wavelength": 2 * math.pi / abs(slope),
         "theory_wavelength": 2 * math.pi / k,
+        "decay_per_wavelength": 1 - math.exp(2 * math.pi / k * log_slope),
         "gauges": gauges,
     }
 
@@ -123,6 +128,7 @@ def main():
           f"({100 * (r['mean_height'] / r['biesel_height'] - 1):+.2f} %)")
     print(f"wavelength {r['wavelength']:.4f} m, dispersion relation {r['theory_wavelength']:.4f} m "
           f"({100 * (r['wavelength'] / r['theory_wavelength'] - 1):+.2f} %)")
+    print(f"decay {100 * r['decay_per_wavelength']:.2f} % of the height per wavelength along the array")
     if a.json:
         json.dump(r, open(a.json, "w"), indent=1)
 
