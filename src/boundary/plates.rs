@@ -522,14 +522,21 @@ impl<const D: usize> Plates<D> {
     }
 
     /// Puts a particle that ended a step inside a plate back out, reflected across the
-    /// face it came through (the one whose outer side holds `x_old`, the step's start; the
-    /// nearest face if none does), with its normal velocity reversed. Returns whether it
-    /// moved.
+    /// face it came through (the face where the segment from `x_old`, the step's start,
+    /// enters the plate; else the one whose outer side holds `x_old`; the nearest face if
+    /// none does), with its normal velocity reversed. Returns whether it moved.
     #[inline]
     pub fn push_out(&self, x: &mut Vect<D>, v: &mut Vect<D>, x_old: &Vect<D>) -> bool {
         let Some(b) = self.boxes.iter().find(|b| b.contains(x)) else {
             return false;
         };
+        // from beyond a corner (outside two faces) the entry face, not the first of them
+        if let Some((_, Some(f))) = b.clip(x_old, x, &Vect::<D>::zeros()) {
+            let (a, _, c) = b.plane(f);
+            x[a] = 2.0 * c - x[a];
+            v[a] = -v[a];
+            return true;
+        }
         let mut best = (f64::INFINITY, 0usize, 0.0f64);
         for face in 0..2 * D {
             let (a, max_side, c) = b.plane(face);
@@ -707,6 +714,13 @@ mod tests {
         let (mut x, mut u) = (v(1.5, 0.09), v(0.0, -1.0));
         assert!(p.push_out(&mut x, &mut u, &v(1.5, 0.11)));
         assert!((x[1] - 0.11).abs() < 1e-12 && u[1] == 1.0);
+        // from beyond the top-left corner (outside the left and the top face) through the
+        // top face: back across the top (it went across the left face, the first of the
+        // two, until 2026-12-24)
+        let (mut x, mut u) = (v(1.02, 0.095), v(1.0, -0.6));
+        assert!(p.push_out(&mut x, &mut u, &v(0.995, 0.11)));
+        assert!((x[0] - 1.02).abs() < 1e-12 && (x[1] - 0.105).abs() < 1e-12);
+        assert!(u[0] == 1.0 && u[1] == 0.6);
     }
 }
 
