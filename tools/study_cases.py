@@ -9,16 +9,10 @@ import sys
 
 from refdata import ROOT, interp, read_probes, read_table
 import wave_heights
+from wave_heights import slope
 
 G = 9.81
 HOULE = os.environ.get("HOULE_BIN", os.path.join(ROOT, "target/release/houle"))
-
-
-def slope(pts):
-    n = len(pts)
-    mx = sum(p[0] for p in pts) / n
-    my = sum(p[1] for p in pts) / n
-    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sum((p[0] - mx) ** 2 for p in pts)
 
 
 def run_scene(run, scene, out, threads):

@@ -28,6 +28,14 @@ def wavenumber(omega, h, g):
     return k
 
 
+def slope(pts):
+    """The least-squares slope of the points (x, y)."""
+    n = len(pts)
+    mx = sum(p[0] for p in pts) / n
+    my = sum(p[1] for p in pts) / n
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sum((p[0] - mx) ** 2 for p in pts)
+
+
 def biesel(k, h):
     x = 2 * k * h
     return 2 * (math.cosh(x) - 1) / (math.sinh(x) + x)
@@ -91,11 +99,8 @@ def analyse(run, frequency, window, prefix="g"):
             p += 2 * math.pi
         ph.append(p)
     n = len(xs)
-    mx, mp = sum(xs) / n, sum(ph) / n
-    slope = sum((x - mx) * (p - mp) for x, p in zip(xs, ph)) / sum((x - mx) ** 2 for x in xs)
-    lh = [math.log(gg["height"]) for gg in gauges]
-    ml = sum(lh) / n
-    log_slope = sum((x - mx) * (v - ml) for x, v in zip(xs, lh)) / sum((x - mx) ** 2 for x in xs)
+    k_measured = slope(list(zip(xs, ph)))
+    log_slope = slope([(x, math.log(gg["height"])) for x, gg in zip(xs, gauges)])
     return {
         "frequency": frequency,
         "depth": depth,
@@ -104,7 +109,7 @@ def analyse(run, frequency, window, prefix="g"):
         "window": window,
         "biesel_height": ratio * stroke,
         "mean_height": sum(gg["height"] for gg in gauges) / n,
-        "wavelength": 2 * math.pi / abs(slope),
+        "wavelength": 2 * math.pi / abs(k_measured),
         "theory_wavelength": 2 * math.pi / k,
         "decay_per_wavelength": 1 - math.exp(2 * math.pi / k * log_slope),
         "gauges": gauges,
