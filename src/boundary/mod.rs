@@ -17,6 +17,7 @@ use crate::neighbors::Vect;
 use crate::scene::{GhostPressure, Scene, WallCondition};
 
 mod periodic;
+mod plate_box;
 pub mod plates;
 pub use periodic::{Particles, Periodic};
 pub use plates::Plates;
