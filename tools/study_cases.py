@@ -328,9 +328,9 @@ class WaveChannel(Case):
     length, length_name = 0.2, "d"
     depth = 0.2
     ladder = [5, 10, 20, 40]
-    block_levels = 0
-    # the kernel × h/dx block at the shipped depth/dx only (at 40 it would cost about 10
-    # times 5236 s of one thread): does the decay depend on the neighbour count
+    block_levels = 2
+    # the kernel × h/dx block at depth/dx 5, 10 and the shipped 20 (at 40 it would cost
+    # about 10 times 5236 s of one thread): does the decay depend on the neighbour count
     # (Colagrossi et al. 2013) rather than on dx?
     block_ratios = (20,)
     one_at_a_time = ("viscosity",)
