@@ -27,6 +27,7 @@ fn plate_theory_prints_the_library_values() {
         depth: 0.2,
         submergence: 0.05,
         length: 0.25,
+        thickness: 0.0,
     }
     .waves(1.224, 9.81, 80)
     .unwrap();
@@ -48,6 +49,8 @@ fn plate_theory_prints_the_library_values() {
         (vec!["--length", "-1"], "--length"),
         (vec!["--modes", "0"], "--modes"),
         (vec!["--frequency", "nan"], "--frequency"),
+        (vec!["--thickness", "0.2"], "--thickness = 0.2"),
+        (vec!["--thickness", "-0.01"], "--thickness"),
     ] {
         let mut a: Vec<&str> = seed.to_vec();
         let k = a.iter().position(|x| *x == args[0]);

@@ -1,26 +1,29 @@
-//! Linear potential theory of a thin, rigid, horizontal plate submerged in water of constant
-//! depth: the reflection and transmission coefficients of a regular wave, by matched
+//! Linear potential theory of a rigid horizontal plate, thin or of a given thickness,
+//! submerged in water of constant depth: the reflection and transmission coefficients of a regular wave, by matched
 //! eigenfunction expansions (Patarapanich 1984, Proc. 19th ICCE; Patarapanich & Cheong
 //! 1989, Coastal Eng. 13, 161–182): the reference of the submerged-plate channel.
 //!
-//! Geometry: depth h, the plate of length B and zero thickness at z = −s (s, the
-//! submergence, is the depth of its top below the still surface), centred at x = 0. Four
-//! regions: the open water x < −B/2 and x > B/2 (depth h), above the plate (depth s, a free
-//! surface over a rigid bottom) and below it (depth h − s, rigid above and below). In each
+//! Geometry: depth h, the plate of length B and thickness t (zero: a thin plate), its top
+//! at z = −s (s, the submergence, is the depth of its top below the still surface), centred
+//! at x = 0. Four regions: the open water x < −B/2 and x > B/2 (depth h), above the plate
+//! (depth s, a free surface over a rigid bottom) and below it (depth d = h − s − t, rigid
+//! above and below). A thick plate's end faces (−s − t < z < −s at x = ±B/2) are rigid
+//! and vertical: the horizontal velocity matched there is zero. In each
 //! the potential is a sum of the region's vertical eigenfunctions, the propagating one and
 //! N evanescent ones (N = `modes`):
 //! - open water: cosh k0(z + h) and cos k_n(z + h), ω²/g = k0 tanh k0 h = −k_n tan k_n h;
 //! - above the plate: cosh μ0(z + s), cos μ_m(z + s), ω²/g = μ0 tanh μ0 s = −μ_m tan μ_m s;
-//! - below it: cos(nπ(z + h)/(h − s)), n = 0 … N (the n = 0 mode linear in x).
+//! - below it: cos(nπ(z + h)/d), n = 0 … N (the n = 0 mode linear in x).
 //!
 //! The plate is symmetric about x = 0, so the problem splits into a symmetric and an
 //! antisymmetric one on x > 0 (∂φ/∂x = 0, resp. φ = 0, at x = 0 above and below the plate),
 //! each with a wave coming in from +∞ and reflected with a coefficient R± of modulus one
 //! (no energy passes x = 0). At x = B/2 the potential is matched by projection on the
 //! inner regions' modes and the horizontal velocity by projection on the open water's, over
-//! the whole depth: 3(N + 1) linear equations per problem. The plate's coefficients are
-//! R = (R+ + R−)/2 and T = (R+ − R−)/2. The edge of a thin plate is a square-root
-//! singularity of the velocity, so the coefficients converge algebraically in N.
+//! the whole depth (zero on a thick plate's end face): 3(N + 1) linear equations per
+//! problem. The plate's coefficients are R = (R+ + R−)/2 and T = (R+ − R−)/2. The edge of
+//! a thin plate is a square-root singularity of the velocity (a thick plate's corners are
+//! singular too), so the coefficients converge algebraically in N.
 
 use super::waves;
 use nalgebra::{Complex, DMatrix, DVector};
@@ -36,6 +39,8 @@ pub struct Plate {
     pub submergence: f64,
     /// Length B (m).
     pub length: f64,
+    /// Thickness t (m), 0 ≤ t < h − s: 0 is the thin plate.
+    pub thickness: f64,
 }
 
 /// The complex coefficients of the plate at one frequency: the reflected and transmitted
@@ -48,12 +53,14 @@ pub struct PlateWaves {
     /// R+ and R−, the reflection of the symmetric and the antisymmetric half problem.
     pub symmetric: C,
     pub antisymmetric: C,
-    /// The vertical force on the plate, ∫ (p below − p above) dx per unit width, over
+    /// The vertical force on the plate, ∫ (p below − p above) dx per unit width (p below at
+    /// the bottom face z = −s − t), over
     /// ρ g a (a: the incident wave's amplitude), m: F_z = Re(ρ g a heave e^{−iωt}) with
     /// the incident elevation Re(a e^{−iωt}) at the plate's upstream end.
     pub heave: C,
     /// Its moment about the plate's centre, ∫ x (p below − p above) dx over ρ g a, m²
-    /// (positive when the downstream end is pushed up); the wave comes from −x.
+    /// (positive when the downstream end is pushed up); the wave comes from −x. The top and
+    /// bottom faces' pressure only: a thick plate's end faces are left out.
     pub pitch: C,
 }
 
@@ -131,6 +138,16 @@ impl Plate {
                 self.submergence, self.depth
             ));
         }
+        let t = self.thickness;
+        // the layer under the plate must keep a depth the modes below can resolve
+        let gap = self.depth - self.submergence - t;
+        if !(t.is_finite() && t >= 0.0 && gap > 1e-6 * self.depth) {
+            return Err(format!(
+                "thickness = {t}: must be at least 0 and leave water under the plate (less \
+                 than depth − submergence = {})",
+                self.depth - self.submergence
+            ));
+        }
         if !ok(self.length) {
             return Err(format!(
                 "length = {}: must be a positive number",
@@ -181,7 +198,7 @@ struct Matching {
     b: f64,
     k: Vec<f64>,
     mu: Vec<f64>,
-    /// nπ / (h − s), below the plate
+    /// nπ / (h − s − t), below the plate
     lambda: Vec<f64>,
     /// ∫ Z_m Y_j over the layer above the plate, ∫ Z_m W_j below it (m: open water)
     p: DMatrix<C>,
@@ -194,12 +211,14 @@ struct Matching {
 impl Matching {
     fn new(plate: &Plate, omega: f64, g: f64, n: usize) -> Matching {
         let (h, s) = (plate.depth, plate.submergence);
+        // the bottom face's height: the layer below the plate is −h < z < −sb
+        let sb = s + plate.thickness;
         let i = C::new(0.0, 1.0);
         let re = |x: f64| C::new(x, 0.0);
         let k = wavenumbers(omega, h, g, n);
         let mu = wavenumbers(omega, s, g, n);
         let lambda: Vec<f64> = (0..=n)
-            .map(|m| m as f64 * std::f64::consts::PI / (h - s))
+            .map(|m| m as f64 * std::f64::consts::PI / (h - sb))
             .collect();
         let modes = |w: &[f64], c: f64, propagating: bool| Modes {
             alpha: (0..=n)
@@ -228,11 +247,11 @@ impl Matching {
                 int_cos_cos(outer.alpha[a], outer.c, above.alpha[b], above.c, -s, 0.0)
             }),
             q: DMatrix::from_fn(n + 1, n + 1, |a, b| {
-                int_cos_cos(outer.alpha[a], outer.c, below.alpha[b], below.c, -h, -s)
+                int_cos_cos(outer.alpha[a], outer.c, below.alpha[b], below.c, -h, -sb)
             }),
             n_out: (0..=n).map(|j| norm(&outer, j, -h, 0.0)).collect(),
             n_above: (0..=n).map(|j| norm(&above, j, -s, 0.0)).collect(),
-            n_below: (0..=n).map(|j| norm(&below, j, -h, -s)).collect(),
+            n_below: (0..=n).map(|j| norm(&below, j, -h, -sb)).collect(),
             k,
             mu,
             lambda,
@@ -265,7 +284,8 @@ impl Matching {
 
     /// One half problem (a wave coming in from +∞, e^{−i k0 (x − b)} cosh k0 (z + h)):
     /// its reflection coefficient and the load on the plate's half, ∫_0^b of
-    /// (φ below − φ above) at z = −s (symmetric) or of x times it (antisymmetric).
+    /// (φ below at z = −s − t − φ above at z = −s) (symmetric) or of x times it
+    /// (antisymmetric).
     fn half(&self, symmetric: bool) -> Result<(C, C), String> {
         let n = self.n;
         let re = |x: f64| C::new(x, 0.0);
@@ -310,7 +330,7 @@ impl Matching {
             .lu()
             .solve(&rhs)
             .ok_or("the matching system is singular (a resonance of the truncation)")?;
-        // at z = −s the modes above are 1, those below cos nπ = (−1)^n
+        // at z = −s the modes above are 1, at z = −s − t those below cos nπ = (−1)^n
         let mut load = C::new(0.0, 0.0);
         for m in 0..=n {
             let sign = if m % 2 == 0 { 1.0 } else { -1.0 };
@@ -330,6 +350,7 @@ mod tests {
         depth: 0.2,
         submergence: 0.05,
         length: 0.25,
+        thickness: 0.0,
     };
     const SEED_FREQUENCIES: [f64; 6] = [0.814, 1.02, 1.224, 1.428, 1.633, 1.839];
 
@@ -388,6 +409,14 @@ mod tests {
                     length: 0.8,
                     ..SEED
                 },
+                Plate {
+                    thickness: 0.01,
+                    ..SEED
+                },
+                Plate {
+                    thickness: 0.05,
+                    ..SEED
+                },
             ] {
                 let w = plate.waves(f, G, 40).unwrap();
                 let e = w.reflection.norm_sqr() + w.transmission.norm_sqr();
@@ -412,6 +441,72 @@ mod tests {
             assert!(w[1] < w[0], "{errs:?}");
         }
         assert!(errs[2] < 2e-3, "{errs:?}");
+    }
+
+    /// The thickness enters continuously: a plate 1 µm thick reflects as the thin one, and
+    /// a thick plate converges in N as the thin one does.
+    #[test]
+    fn a_thick_plate_tends_to_the_thin_one_and_converges() {
+        for f in SEED_FREQUENCIES {
+            let thin = SEED.waves(f, G, 80).unwrap();
+            let t = Plate {
+                thickness: 1e-6,
+                ..SEED
+            }
+            .waves(f, G, 80)
+            .unwrap();
+            assert!((t.reflection - thin.reflection).norm() < 1e-4, "{f}");
+            assert!(
+                (t.heave - thin.heave).norm() < 1e-4 * thin.heave.norm(),
+                "{f}"
+            );
+        }
+        let thick = Plate {
+            thickness: 0.05,
+            ..SEED
+        };
+        let r = |n| thick.waves(1.224, G, n).unwrap().reflection_coefficient();
+        let fine = r(320);
+        let errs: Vec<f64> = [20, 40, 80].iter().map(|&n| (r(n) - fine).abs()).collect();
+        println!("t = 0.05: |R| = {fine:.6} (N = 320); errors N = 20, 40, 80: {errs:?}");
+        assert!(errs[0] > errs[2] && errs[2] < 2e-3, "{errs:?}");
+    }
+
+    /// A plate that almost reaches the bed is a submerged breakwater: in long waves
+    /// (k h ≪ 1) a step of depth d1 over the length B between water of depth h, η and the
+    /// flux continuous at its ends. With q = √(d1/h) (the ratio of the flux per unit
+    /// elevation, √(g d)) and the phase k1 B over the step, k1 = ω/√(g d1):
+    /// T = 1 / (cos k1B − i (q + 1/q)/2 sin k1B), |R| = (1/q − q)/2 |sin k1B| |T|
+    /// (the transmission-line solution, e.g. Mei 1989, §4.2). The gap left under the
+    /// plate, 1e-4 m, carries a flux of order gap/d1 of the step's.
+    #[test]
+    fn a_plate_on_the_bed_is_a_long_wave_step() {
+        for (f, b) in [(0.05, 2.0), (0.1, 2.0), (0.025, 4.0)] {
+            let step = Plate {
+                thickness: 0.1499,
+                length: b,
+                ..SEED
+            };
+            let w = step.waves(f, G, 200).unwrap();
+            let omega = 2.0 * std::f64::consts::PI * f;
+            let (d1, h) = (SEED.submergence, SEED.depth);
+            let (q, k1) = ((d1 / h).sqrt(), omega / (G * d1).sqrt());
+            let (sn, cs) = ((k1 * b).sin(), (k1 * b).cos());
+            let t = 1.0 / C::new(cs, -0.5 * (q + 1.0 / q) * sn).norm();
+            let r = 0.5 * (1.0 / q - q) * sn.abs() * t;
+            let kh = waves::wavenumber(omega, h, G) * h;
+            println!(
+                "f = {f}, B = {b}, kh = {kh:.3}: |R| {:.4} (long waves {r:.4}), |T| {:.4} ({t:.4})",
+                w.reflection_coefficient(),
+                w.transmission_coefficient()
+            );
+            // the long-wave solution's error is of order k h
+            assert!((w.reflection_coefficient() - r).abs() < 0.3 * kh, "{f} {b}");
+            assert!(
+                (w.transmission_coefficient() - t).abs() < 0.3 * kh,
+                "{f} {b}"
+            );
+        }
     }
 
     #[test]
@@ -547,6 +642,27 @@ mod tests {
                     ..SEED
                 },
                 "depth",
+            ),
+            (
+                Plate {
+                    thickness: -0.01,
+                    ..SEED
+                },
+                "thickness",
+            ),
+            (
+                Plate {
+                    thickness: 0.15,
+                    ..SEED
+                },
+                "thickness",
+            ),
+            (
+                Plate {
+                    thickness: 0.2,
+                    ..SEED
+                },
+                "thickness",
             ),
         ];
         for (p, key) in cases {

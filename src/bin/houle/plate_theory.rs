@@ -1,6 +1,6 @@
 //! `houle plate-theory --depth 0.2 --submergence 0.05 --length 0.25 --frequency 1.224
-//! [--modes 80] [--gravity 9.81] [--json]`: the reflection and transmission coefficients
-//! of a thin submerged horizontal plate by linear potential theory
+//! [--thickness 0] [--modes 80] [--gravity 9.81] [--json]`: the reflection and
+//! transmission coefficients of a submerged horizontal plate, thin or thick, by linear potential theory
 //! (houle::analysis::plate_theory).
 
 use houle::analysis::plate_theory::Plate;
@@ -27,6 +27,10 @@ pub struct PlateTheoryArgs {
     /// The wave's frequency (Hz).
     #[arg(long, value_parser = super::positive)]
     frequency: f64,
+    /// The plate's thickness (m): 0, the default, is the thin plate of the theory's
+    /// papers; a thick plate's top stays at --submergence, its end faces are vertical.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    thickness: f64,
     /// Evanescent modes per region.
     #[arg(long, default_value_t = 80, value_parser = clap::value_parser!(u32).range(1..=2000))]
     modes: u32,
@@ -47,16 +51,18 @@ pub fn run(a: PlateTheoryArgs) -> Result<(), String> {
         depth: a.depth,
         submergence: a.submergence,
         length: a.length,
+        thickness: a.thickness,
     };
     let w = plate
         .waves(a.frequency, a.gravity, a.modes as usize)
         .map_err(|e| format!("plate-theory: --{e}"))?;
     if a.json {
         say!(
-            "{{\"depth\": {}, \"submergence\": {}, \"length\": {}, \"frequency\": {}, \"modes\": {}, \"reflection_coefficient\": {}, \"transmission_coefficient\": {}, \"reflection\": [{}, {}], \"transmission\": [{}, {}], \"heave\": [{}, {}], \"pitch\": [{}, {}]}}",
+            "{{\"depth\": {}, \"submergence\": {}, \"length\": {}, \"thickness\": {}, \"frequency\": {}, \"modes\": {}, \"reflection_coefficient\": {}, \"transmission_coefficient\": {}, \"reflection\": [{}, {}], \"transmission\": [{}, {}], \"heave\": [{}, {}], \"pitch\": [{}, {}]}}",
             a.depth,
             a.submergence,
             a.length,
+            a.thickness,
             a.frequency,
             a.modes,
             w.reflection_coefficient(),
@@ -72,8 +78,13 @@ pub fn run(a: PlateTheoryArgs) -> Result<(), String> {
         );
     } else {
         say!(
-            "plate of {} m at {} m below the surface in {} m of water, f = {} Hz ({} modes): reflection coefficient {:.4}, transmission coefficient {:.4}; vertical force amplitude {:.4} m · ρ g a per unit width, its moment {:.5} m² · ρ g a",
+            "plate of {} m{} at {} m below the surface in {} m of water, f = {} Hz ({} modes): reflection coefficient {:.4}, transmission coefficient {:.4}; vertical force amplitude {:.4} m · ρ g a per unit width, its moment {:.5} m² · ρ g a",
             a.length,
+            if a.thickness > 0.0 {
+                format!(", {} m thick,", a.thickness)
+            } else {
+                String::new()
+            },
             a.submergence,
             a.depth,
             a.frequency,
