@@ -13,6 +13,42 @@ impl Scene {
             return err(format!("dim = {d}: must be 2 or 3"));
         }
         check_positive("end_time", self.end_time)?;
+        self.validate_fluid()?;
+        self.validate_numerics()?;
+        self.validate_tank()?;
+        self.validate_boxes()?;
+        self.validate_plates()?;
+        self.validate_probes()?;
+        if let Some(w) = &self.wavemaker {
+            w.validate()?;
+            if !self.tank.walls.contains(&WallName::Left) {
+                return err(
+                    "wavemaker: the piston replaces the left wall; list \"left\" in \
+                            tank.walls"
+                        .into(),
+                );
+            }
+        }
+        if let Some(z) = &self.damping {
+            z.validate(self)?;
+        }
+        let mut names: Vec<&str> = Vec::new();
+        for (k, a) in self.analysis.iter().enumerate() {
+            a.validate(k, self, &names)?;
+            names.push(&a.name);
+        }
+        check_positive("output.probe_interval", self.output.probe_interval)?;
+        if let Some(v) = self.output.vtk_interval {
+            check_positive("output.vtk_interval", v)?;
+        }
+        self.check_derived()?;
+        crate::limits::check_output(self, self.end_time)
+    }
+
+    /// The `[fluid]` table: density, gravity, body force, background pressure and what
+    /// sets the speed of sound.
+    fn validate_fluid(&self) -> Result<()> {
+        let d = self.dim;
         let f = &self.fluid;
         check_positive("fluid.rest_density", f.rest_density)?;
         check_vec("fluid.gravity", &f.gravity, d)?;
@@ -48,6 +84,12 @@ impl Scene {
                 );
             }
         }
+        Ok(())
+    }
+
+    /// The `[numerics]` table: dx, h/dx, CFL, the viscosity, shifting and density
+    /// diffusion, Verlet's correction and the density drift limit.
+    fn validate_numerics(&self) -> Result<()> {
         let n = &self.numerics;
         check_positive("numerics.dx", n.dx)?;
         check_positive("numerics.h_over_dx", n.h_over_dx)?;
@@ -75,34 +117,7 @@ impl Scene {
             return err("numerics.verlet_correction_interval = 0: must be >= 1".into());
         }
         check_positive("numerics.density_drift_limit", n.density_drift_limit)?;
-        self.validate_tank()?;
-        self.validate_boxes()?;
-        self.validate_plates()?;
-        self.validate_probes()?;
-        if let Some(w) = &self.wavemaker {
-            w.validate()?;
-            if !self.tank.walls.contains(&WallName::Left) {
-                return err(
-                    "wavemaker: the piston replaces the left wall; list \"left\" in \
-                            tank.walls"
-                        .into(),
-                );
-            }
-        }
-        if let Some(z) = &self.damping {
-            z.validate(self)?;
-        }
-        let mut names: Vec<&str> = Vec::new();
-        for (k, a) in self.analysis.iter().enumerate() {
-            a.validate(k, self, &names)?;
-            names.push(&a.name);
-        }
-        check_positive("output.probe_interval", self.output.probe_interval)?;
-        if let Some(v) = self.output.vtk_interval {
-            check_positive("output.vtk_interval", v)?;
-        }
-        self.check_derived()?;
-        crate::limits::check_output(self, self.end_time)
+        Ok(())
     }
 
     /// The fluid boxes: inside the tank, at least dx wide.
