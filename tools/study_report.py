@@ -19,8 +19,9 @@ PRESET_BOUNDS = {
     "sw": {"draft": {"period": 4, "loss": 20}, "standard": {"period": 0.3, "loss": 10},
            "fine": {"period": 0.2, "loss": 6}},
     # the wave channel is not in the quick grid (its presets cost more than its 4 minutes);
-    # the full study checks these (measured 2026-12-23; fine not yet run)
-    "wc": {"draft": {"height": 6, "decay": 5}, "standard": {"height": 4, "decay": 3}},
+    # the full study checks these (measured 2026-12-23; fine 2026-12-24)
+    "wc": {"draft": {"height": 6, "decay": 5}, "standard": {"height": 4, "decay": 3},
+           "fine": {"height": 5, "decay": 3}},
 }
 
 
