@@ -329,10 +329,10 @@ class WaveChannel(Case):
     depth = 0.2
     ladder = [5, 10, 20, 40]
     block_levels = 2
-    # the kernel × h/dx block at depth/dx 5, 10 and the shipped 20 (at 40 it would cost
-    # about 10 times 5236 s of one thread): does the decay depend on the neighbour count
+    # the kernel × h/dx block at depth/dx 5, 10, the shipped 20 and 40 (400–1500 s a run of
+    # one thread at 40 on a quiet machine): does the decay depend on the neighbour count
     # (Colagrossi et al. 2013) rather than on dx?
-    block_ratios = (20,)
+    block_ratios = (20, 40)
     one_at_a_time = ("viscosity",)
     quick = False  # its presets at depth/dx 40 cost more than the CI grid's 4 minutes
     shipped = {"ratio": 20, "h_over_dx": 1.33}
