@@ -75,6 +75,39 @@ pub fn warnings(scene: &Scene) -> Vec<String> {
     w.extend(depth_warnings(scene));
     w.extend(overlap_warnings(scene));
     w.extend(probe_warnings(scene));
+    w.extend(plate_wall_warnings(scene));
+    w
+}
+
+/// Plates closer to a tank wall than a kernel support: what lies between them is not
+/// modelled. A plate's nodes are not mirrored across a wall (src/boundary/plates.rs), and
+/// measured (docs/VALIDATION.md, "Plates: where the energy goes"): a block standing on the
+/// bed squeezes particles into the corners at its feet (1,718 push-outs and 2,576 bed
+/// reflections there in 3 s of waves), lifted 2 dx off the bed the particles under it fall
+/// onto the bed (4,325 reflections in 3 s, all under the block).
+fn plate_wall_warnings(scene: &Scene) -> Vec<String> {
+    let n = &scene.numerics;
+    let support = crate::kernel::Kernel::support_factor(n.kernel) * n.h_over_dx * n.dx;
+    let mut w = Vec::new();
+    for p in &scene.plate {
+        for wall in &scene.tank.walls {
+            let Some((a, max_side)) = wall.axis_side(scene.dim) else {
+                continue;
+            };
+            let gap = if max_side {
+                scene.tank.max[a] - p.max[a]
+            } else {
+                p.min[a] - scene.tank.min[a]
+            };
+            if gap < support {
+                w.push(format!(
+                    "plate {:?}: {gap:.4e} m from the {} wall, closer than the kernel support                      {support:.4e} m: the water between a plate and a wall is not modelled                      (a plate standing on the bed squeezes particles into its feet; 2 dx                      above it, the particles under it fall onto the bed)",
+                    p.name,
+                    wall.as_str()
+                ));
+            }
+        }
+    }
     w
 }
 
