@@ -86,8 +86,7 @@ pub fn warnings(scene: &Scene) -> Vec<String> {
 /// reflections there in 3 s of waves), lifted 2 dx off the bed the particles under it fall
 /// onto the bed (4,325 reflections in 3 s, all under the block).
 fn plate_wall_warnings(scene: &Scene) -> Vec<String> {
-    let n = &scene.numerics;
-    let support = crate::kernel::Kernel::support_factor(n.kernel) * n.h_over_dx * n.dx;
+    let support = kernel_support(scene);
     let mut w = Vec::new();
     for p in &scene.plate {
         for wall in &scene.tank.walls {
@@ -101,7 +100,10 @@ fn plate_wall_warnings(scene: &Scene) -> Vec<String> {
             };
             if gap < support {
                 w.push(format!(
-                    "plate {:?}: {gap:.4e} m from the {} wall, closer than the kernel support                      {support:.4e} m: the water between a plate and a wall is not modelled                      (a plate standing on the bed squeezes particles into its feet; 2 dx                      above it, the particles under it fall onto the bed)",
+                    "plate {:?}: {gap:.4e} m from the {} wall, closer than the kernel support \
+                     {support:.4e} m: the water between a plate and a wall is not modelled (a \
+                     plate standing on the bed squeezes particles into its feet; 2 dx above it, \
+                     the particles under it fall onto the bed)",
                     p.name,
                     wall.as_str()
                 ));
@@ -214,16 +216,17 @@ fn water_column(scene: &Scene, axis: usize, b: usize) -> (f64, f64) {
     }
 }
 
+/// The scene's kernel support radius (m).
+fn kernel_support(scene: &Scene) -> f64 {
+    let n = &scene.numerics;
+    crate::kernel::Kernel::new(n.kernel, n.h_over_dx * n.dx, scene.dim).support()
+}
+
 /// Probes at points where no fluid will ever be: more than a kernel support outside the
 /// tank, or inside a plate deeper than a kernel support. They read 0 throughout.
 fn probe_warnings(scene: &Scene) -> Vec<String> {
     let d = scene.dim;
-    let s = crate::kernel::Kernel::new(
-        scene.numerics.kernel,
-        scene.numerics.h_over_dx * scene.numerics.dx,
-        d,
-    )
-    .support();
+    let s = kernel_support(scene);
     let t = &scene.tank;
     let mut w = Vec::new();
     for (k, p) in scene.probe.iter().enumerate() {

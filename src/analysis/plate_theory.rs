@@ -1,7 +1,8 @@
 //! Linear potential theory of a rigid horizontal plate, thin or of a given thickness,
-//! submerged in water of constant depth: the reflection and transmission coefficients of a regular wave, by matched
-//! eigenfunction expansions (Patarapanich 1984, Proc. 19th ICCE; Patarapanich & Cheong
-//! 1989, Coastal Eng. 13, 161–182): the reference of the submerged-plate channel.
+//! submerged in water of constant depth: the reflection and transmission coefficients of a
+//! regular wave, by matched eigenfunction expansions (Patarapanich 1984, Proc. 19th ICCE;
+//! Patarapanich & Cheong 1989, Coastal Eng. 13, 161–182): the reference of the
+//! submerged-plate channel.
 //!
 //! Geometry: depth h, the plate of length B and thickness t (zero: a thin plate), its top
 //! at z = −s (s, the submergence, is the depth of its top below the still surface), centred

@@ -1,7 +1,7 @@
 //! `houle plate-theory --depth 0.2 --submergence 0.05 --length 0.25 --frequency 1.224
 //! [--thickness 0] [--modes 80] [--gravity 9.81] [--json]`: the reflection and
-//! transmission coefficients of a submerged horizontal plate, thin or thick, by linear potential theory
-//! (houle::analysis::plate_theory).
+//! transmission coefficients of a submerged horizontal plate, thin or thick, by linear
+//! potential theory (houle::analysis::plate_theory).
 
 use houle::analysis::plate_theory::Plate;
 
