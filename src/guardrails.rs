@@ -233,7 +233,7 @@ fn probe_warnings(scene: &Scene) -> Vec<String> {
         let Some(pos) = &p.position else { continue };
         // a 3D elevation probe names the horizontal point only
         let axes = match p.kind {
-            ProbeKind::Pressure | ProbeKind::Velocity => d,
+            ProbeKind::Pressure | ProbeKind::Velocity | ProbeKind::Vorticity => d,
             ProbeKind::Elevation => d - 1,
             _ => continue,
         };

@@ -23,6 +23,7 @@ pub mod scene;
 pub mod simulation;
 pub mod solver;
 pub mod terms;
+pub mod vorticity;
 pub mod vtk;
 pub mod wavemaker;
 pub mod work;

@@ -66,6 +66,16 @@ pub fn velocity<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &V
     }
 }
 
+/// The vorticity at `point` (`crate::vorticity`: 1 component in 2D, 3 in 3D), from the
+/// sources a particle there would see; zero where it is not defined.
+pub fn vorticity<const D: usize>(
+    nb: &Neighborhood<D>,
+    kernel: &Kernel,
+    point: &Vect<D>,
+) -> Vec<f64> {
+    crate::vorticity::at_point(nb, kernel, point, sees(nb, point))
+}
+
 /// Kernel sum Σ_j W(x - x_j) V_j: ~1 inside the fluid (and on a wall, thanks to the
 /// ghosts), ~0.5 on the free surface, 0 in air.
 pub fn kernel_sum<const D: usize>(nb: &Neighborhood<D>, kernel: &Kernel, point: &Vect<D>) -> f64 {

@@ -287,6 +287,12 @@ impl Simulation {
     pub fn pressures(&self) -> Vec<f64> {
         dispatch!(self, s => s.pressures())
     }
+    /// The vorticity ω = ∇ × u of the fluid particles (src/vorticity.rs; 1/s): 1 value per
+    /// particle in 2D (ω_z), 3 in 3D, in the order of `positions`. Computed on each call
+    /// (a pass over the neighbours); collective on several ranks.
+    pub fn vorticity(&self) -> Vec<f64> {
+        dispatch!(self, s => s.vorticity())
+    }
     pub fn ids(&self) -> Vec<u64> {
         dispatch!(self, s => s.ids().iter().map(|i| i >> crate::boundary::GHOST_BITS).collect())
     }

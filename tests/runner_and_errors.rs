@@ -268,6 +268,64 @@ fn a_closed_stdout_is_no_panic() {
 /// `output.vtk_format` and `output.fields`: the legacy files hold only the fields asked
 /// for and no time series; the XML ones likewise; a restart continues particles.pvd with
 /// the snapshots before its time and rewrites the one at it; bad names are refused.
+/// Snapshots with the vorticity: its values are `Simulation::vorticity` of the state
+/// written (recomputed from the checkpoint at the same time), and asking for it changes
+/// nothing else (the probes bit for bit; legacy files carry it as a scalar).
+#[test]
+fn vorticity_snapshots_hold_the_particles_curl_and_change_nothing_else() {
+    let dir = std::env::temp_dir().join(format!("houle_snapvort_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let run = |name: &str, extra: &str| {
+        let scene = dir.join(format!("{name}.toml"));
+        std::fs::write(&scene, hydrostatic_with(extra)).unwrap();
+        let out = dir.join(name);
+        let st = Command::new(env!("CARGO_BIN_EXE_houle"))
+            .args(["run", scene.to_str().unwrap(), "--out"])
+            .arg(&out)
+            .args([
+                "--end-time",
+                "0.04",
+                "--checkpoint-interval",
+                "0.04",
+                "--quiet",
+            ])
+            .status()
+            .unwrap();
+        assert!(st.success());
+        out
+    };
+    let with = run(
+        "with",
+        "vtk_interval = 0.02\nfields = [\"id\", \"vorticity\"]",
+    );
+    let without = run("without", "vtk_interval = 0.02");
+    let legacy = run(
+        "legacy",
+        "vtk_interval = 0.02\nvtk_format = \"legacy\"\nfields = [\"vorticity\"]",
+    );
+    let probes = |d: &std::path::Path| std::fs::read(d.join("probes.csv")).unwrap();
+    assert_eq!(probes(&with), probes(&without));
+    assert_eq!(probes(&with), probes(&legacy));
+    let text = std::fs::read_to_string(legacy.join("particles_000002.vtk")).unwrap();
+    assert!(text.contains("SCALARS vorticity double 1"));
+    let snap = houle::vtk::read_vtp(&with.join("particles_000002.vtp")).unwrap();
+    let w = snap.arrays.iter().find(|a| a.0 == "vorticity").unwrap();
+    assert_eq!(w.1, 1);
+    let sim = Simulation::load(with.join("checkpoint.houle")).unwrap();
+    assert!((sim.time() - 0.04).abs() < 1e-12);
+    let mine: std::collections::HashMap<u64, f64> =
+        sim.ids().into_iter().zip(sim.vorticity()).collect();
+    let ids = snap.array("id").unwrap();
+    assert_eq!(ids.len(), mine.len());
+    for (id, w) in ids.iter().zip(&w.2) {
+        assert_eq!(mine[&(*id as u64)].to_bits(), w.to_bits(), "particle {id}");
+    }
+    // the still tank's particles barely turn
+    let largest = w.2.iter().fold(0.0f64, |m, w| m.max(w.abs()));
+    assert!(largest > 0.0 && largest < 1.0, "{largest}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn snapshot_formats_fields_and_restart() {
     let dir = std::env::temp_dir().join(format!("houle_snapfmt_{}", std::process::id()));
@@ -346,6 +404,7 @@ fn snapshot_formats_fields_and_restart() {
 
     for (extra, key, value) in [
         ("fields = [\"vorticty\"]", "fields", "vorticty"),
+        ("fields = [\"curl\"]", "fields", "curl"),
         (
             "fields = [\"pressure\", \"pressure\"]",
             "output.fields",

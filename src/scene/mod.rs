@@ -242,10 +242,13 @@ pub enum SnapshotField {
     Density,
     Pressure,
     Id,
+    /// ω = ∇ × u (src/vorticity.rs), computed only for the snapshots that ask for it.
+    Vorticity,
 }
 
 impl SnapshotField {
-    /// Every field, in the order the snapshots write them: the default.
+    /// The default fields, in the order the snapshots write them (every field but the
+    /// vorticity, which costs a pass over the neighbours).
     pub fn all() -> Vec<SnapshotField> {
         use SnapshotField::*;
         vec![Velocity, Density, Pressure, Id]
@@ -262,6 +265,17 @@ impl SnapshotField {
             SnapshotField::Density => "density",
             SnapshotField::Pressure => "pressure",
             SnapshotField::Id => "id",
+            SnapshotField::Vorticity => "vorticity",
+        }
+    }
+
+    /// Values per particle in a `dim`-dimensional scene (vectors padded to 3, as VTK has
+    /// them; the vorticity has 1 component in 2D).
+    pub fn components(&self, dim: usize) -> usize {
+        match self {
+            SnapshotField::Velocity => 3,
+            SnapshotField::Vorticity => crate::vorticity::components(dim),
+            _ => 1,
         }
     }
 }

@@ -20,6 +20,9 @@ pub enum ProbeKind {
     Velocity,
     /// The piston's displacement from its rest position (m).
     Wavemaker,
+    /// The vorticity (1/s) at `position` (src/vorticity.rs): in 2D one column `name`, ω_z
+    /// (counter-clockwise positive); in 3D `name_x`, `name_y`, `name_z`.
+    Vorticity,
     /// The pressure force on the plate `plate` (N per metre of span in 2D): columns
     /// `name_x`, `name_y`, and `name_moment`, its moment about the plate's centre
     /// (N·m/m, counter-clockwise positive).
@@ -163,16 +166,21 @@ impl Scene {
                         return err(format!("probe[{k}].x: not used by kind = \"pressure\""));
                     }
                 }
-                ProbeKind::Velocity => {
+                ProbeKind::Velocity | ProbeKind::Vorticity => {
+                    let kind = if p.kind == ProbeKind::Velocity {
+                        "velocity"
+                    } else {
+                        "vorticity"
+                    };
                     let Some(pos) = &p.position else {
                         return err(format!(
-                            "probe[{k}] ({}): kind = \"velocity\" needs position",
+                            "probe[{k}] ({}): kind = \"{kind}\" needs position",
                             p.name
                         ));
                     };
                     check_vec(&format!("probe[{k}].position"), pos, d)?;
                     if p.x.is_some() {
-                        return err(format!("probe[{k}].x: not used by kind = \"velocity\""));
+                        return err(format!("probe[{k}].x: not used by kind = \"{kind}\""));
                     }
                 }
                 ProbeKind::Front | ProbeKind::Wavemaker => {
@@ -232,8 +240,9 @@ impl Scene {
             if c.name == "time" || columns[..i].iter().any(|o| o.name == c.name) {
                 return err(format!(
                     "probe column {:?} appears twice (a probe's name, a gauge of an array \
-                     `name_i`, a velocity component `name_u`, `name_v`, `name_w`, or a \
-                     force's `name_x`, `name_y`, `name_moment`)",
+                     `name_i`, a velocity component `name_u`, `name_v`, `name_w`, a 3D \
+                     vorticity's `name_x`, `name_y`, `name_z`, or a force's `name_x`, \
+                     `name_y`, `name_moment`)",
                     c.name
                 ));
             }
@@ -321,6 +330,11 @@ impl Scene {
             match (p.kind, &p.x, &p.position) {
                 (ProbeKind::Velocity, _, Some(pos)) => {
                     for (c, suffix) in ["u", "v", "w"].iter().enumerate().take(d) {
+                        out.push(column(format!("{}_{suffix}", p.name), pos.clone(), c));
+                    }
+                }
+                (ProbeKind::Vorticity, _, Some(pos)) if d == 3 => {
+                    for (c, suffix) in ["x", "y", "z"].iter().enumerate() {
                         out.push(column(format!("{}_{suffix}", p.name), pos.clone(), c));
                     }
                 }

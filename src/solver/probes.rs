@@ -41,6 +41,9 @@ impl<const D: usize> Solver<D> {
                         ProbeKind::Front => probe::front(&self.s.x),
                         ProbeKind::Wavemaker => self.wavemaker_motion().map_or(0.0, |m| m.0),
                         ProbeKind::Velocity => probe::velocity(nb, &self.kernel, &pt)[c.component],
+                        ProbeKind::Vorticity => {
+                            probe::vorticity(nb, &self.kernel, &pt)[c.component]
+                        }
                         ProbeKind::Elevation => self.elevation_at(nb, halo, &pt),
                     }
                 })
@@ -86,6 +89,20 @@ impl<const D: usize> Solver<D> {
         needs_nb: bool,
         local: impl FnOnce(&Neighborhood<D>, &Halo<D>, &dyn Fn(f64) -> bool) -> Vec<f64>,
     ) -> Vec<f64> {
+        let mut values = self.on_state(needs_nb, local);
+        if self.comm.size() > 1 {
+            self.comm.max_f64(&mut values);
+        }
+        values
+    }
+
+    /// `local` on the current state, as for `collective`, without the reduction: each rank's
+    /// own result (collective on several ranks when `needs_nb`: the halo's refresh).
+    fn on_state<R>(
+        &self,
+        needs_nb: bool,
+        local: impl FnOnce(&Neighborhood<D>, &Halo<D>, &dyn Fn(f64) -> bool) -> R,
+    ) -> R {
         let parallel = self.comm.size() > 1;
         if parallel && needs_nb && !self.halo_of_s.get() {
             self.refresh_halo(&self.s);
@@ -98,11 +115,15 @@ impl<const D: usize> Solver<D> {
         let halo = self.halo.borrow();
         let me = self.comm.rank();
         let owned = |x: f64| !parallel || self.slabs.owner(x) == me;
-        let mut values = local(&nb, &halo, &owned);
-        if parallel {
-            self.comm.max_f64(&mut values);
-        }
-        values
+        local(&nb, &halo, &owned)
+    }
+
+    /// The vorticity of this rank's particles (`vorticity::of_particles`: 1 value per
+    /// particle in 2D, 3 in 3D, in storage order). Collective on several ranks.
+    pub fn vorticity(&self) -> Vec<f64> {
+        self.on_state(true, |nb, _, _| {
+            crate::vorticity::of_particles(nb, &self.kernel, self.s.x.len())
+        })
     }
 
     /// Index of the probe column called `name`.

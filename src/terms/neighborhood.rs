@@ -142,6 +142,12 @@ impl<const D: usize> Neighborhood<D> {
         &mut self.out[..]
     }
 
+    /// The slot of owned particle i.
+    #[inline(always)]
+    pub fn slot_of(&self, i: usize) -> usize {
+        self.slot_of[i] as usize
+    }
+
     /// The derivatives written by the last pair loop (valid until the next `build`).
     pub fn derivs(&self) -> Derivs<'_, D> {
         Derivs {

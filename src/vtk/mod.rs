@@ -27,6 +27,15 @@ pub(crate) enum Data {
     I32(Vec<i32>),
 }
 
+/// The VTK type of a field's values.
+fn vtk_type(f: SnapshotField) -> &'static str {
+    if f == SnapshotField::Id {
+        "Int32"
+    } else {
+        "Float64"
+    }
+}
+
 /// Pads `d` components per particle to 3 (VTK's points and vectors are 3D).
 fn pad3(buf: &[f64], d: usize) -> Vec<f64> {
     let n = buf.len() / d.max(1);
@@ -43,15 +52,16 @@ pub(crate) fn columns(sim: &Simulation, fields: &[SnapshotField]) -> (Vec<f64>, 
     let cols = fields
         .iter()
         .map(|f| {
-            let (components, data) = match f {
-                SnapshotField::Velocity => (3, Data::F64(pad3(&sim.velocities(), d))),
-                SnapshotField::Density => (1, Data::F64(sim.densities())),
-                SnapshotField::Pressure => (1, Data::F64(sim.pressures())),
-                SnapshotField::Id => (1, Data::I32(sim.ids().iter().map(|&i| i as i32).collect())),
+            let data = match f {
+                SnapshotField::Velocity => Data::F64(pad3(&sim.velocities(), d)),
+                SnapshotField::Density => Data::F64(sim.densities()),
+                SnapshotField::Pressure => Data::F64(sim.pressures()),
+                SnapshotField::Id => Data::I32(sim.ids().iter().map(|&i| i as i32).collect()),
+                SnapshotField::Vorticity => Data::F64(sim.vorticity()),
             };
             Column {
                 name: f.name(),
-                components,
+                components: f.components(d),
                 data,
             }
         })

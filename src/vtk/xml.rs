@@ -3,7 +3,7 @@
 //! by its length in bytes as a UInt64), the parallel `.pvtp` that names the ranks' pieces,
 //! and the `.pvd` collection that indexes snapshots by simulation time.
 
-use super::{Column, Data, columns};
+use super::{Column, Data, columns, vtk_type};
 use crate::error::{HouleError, Result};
 use crate::scene::SnapshotField;
 use crate::simulation::Simulation;
@@ -106,15 +106,16 @@ pub fn write_vtp(sim: &Simulation, path: &Path) -> Result<()> {
 
 /// Writes the `.pvtp` that ties the ranks' `.vtp` pieces (`pieces`: file names relative to
 /// the `.pvtp`'s folder) into one dataset with the scene's `fields`.
-pub fn write_pvtp(path: &Path, fields: &[SnapshotField], pieces: &[String]) -> Result<()> {
+pub fn write_pvtp(
+    path: &Path,
+    dim: usize,
+    fields: &[SnapshotField],
+    pieces: &[String],
+) -> Result<()> {
     let mut xml = head("PPolyData");
     xml.push_str("<PPolyData GhostLevel=\"0\">\n<PPointData>\n");
-    for f in fields {
-        let (ty, k) = match f {
-            SnapshotField::Velocity => ("Float64", 3),
-            SnapshotField::Id => ("Int32", 1),
-            _ => ("Float64", 1),
-        };
+    for &f in fields {
+        let (ty, k) = (vtk_type(f), f.components(dim));
         xml.push_str(&format!(
             "<PDataArray type=\"{ty}\" Name=\"{}\" NumberOfComponents=\"{k}\"/>\n",
             f.name()

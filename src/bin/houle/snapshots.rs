@@ -81,8 +81,13 @@ impl Snapshots {
                 .map(|r| format!("particles_{n:06}_rank{r}.vtp"))
                 .collect();
             let name = format!("particles_{n:06}.pvtp");
-            vtk::write_pvtp(&self.out.join(&name), &sim.scene().output.fields, &pieces)
-                .map_err(|e| e.to_string())?;
+            vtk::write_pvtp(
+                &self.out.join(&name),
+                sim.dim(),
+                &sim.scene().output.fields,
+                &pieces,
+            )
+            .map_err(|e| e.to_string())?;
             name
         } else {
             format!("particles_{n:06}.vtp")
