@@ -61,7 +61,7 @@ module houle
     public :: houle_time, houle_dt, houle_end_time, houle_step_count, houle_has_failed
     public :: houle_dim, houle_particle_count
     public :: houle_get_positions, houle_get_velocities, houle_get_densities, &
-        houle_get_ids, houle_get_pressures
+        houle_get_ids, houle_get_pressures, houle_get_vorticity
     public :: houle_probe_count, houle_probe_index, houle_probe_name, houle_probe, &
         houle_probe_by_index, houle_get_probe_values
     public :: houle_warning_count, houle_warning_message
@@ -336,6 +336,14 @@ module houle
             integer(c_int64_t), value :: len
             integer(c_int32_t) :: s
         end function c_houle_get_pressures
+
+        function c_houle_get_vorticity(sim, w, len) bind(C, name="houle_get_vorticity") result(s)
+            import :: c_ptr, c_double, c_int64_t, c_int32_t
+            type(c_ptr), value :: sim
+            real(c_double), intent(inout) :: w(*)
+            integer(c_int64_t), value :: len
+            integer(c_int32_t) :: s
+        end function c_houle_get_vorticity
 
         function c_houle_probe_count(sim, n) bind(C, name="houle_probe_count") result(s)
             import :: c_ptr, c_int32_t
@@ -816,6 +824,15 @@ contains
         integer, intent(out), optional :: status
         call finish(c_houle_get_pressures(sim, p, size(p, kind=c_int64_t)), status)
     end subroutine houle_get_pressures
+
+    !> The vorticity (1/s) of this rank's particles: 1 value per particle in 2D (omega_z),
+    !> 3 in 3D (interleaved), in the order of houle_get_positions. Collective.
+    subroutine houle_get_vorticity(sim, w, status)
+        type(c_ptr), intent(in) :: sim
+        real(c_double), intent(inout), contiguous :: w(:)
+        integer, intent(out), optional :: status
+        call finish(c_houle_get_vorticity(sim, w, size(w, kind=c_int64_t)), status)
+    end subroutine houle_get_vorticity
 
     ! ---- probes -----------------------------------------------------------------------------
 

@@ -384,6 +384,20 @@ houle_status houle_get_ids(const houle_sim *sim, int64_t *ids, int64_t len);
 houle_status houle_get_pressures(const houle_sim *sim, double *p, int64_t len);
 
 /**
+ * Copies the vorticity ω = ∇ × u of the fluid particles (1/s; the finite particle method,
+ * docs/SCENE.md, "Vorticity") into the host-owned buffer `w` of `len` doubles: 1 value per
+ * particle in 2D (ω_z, counter-clockwise positive), 3 in 3D (interleaved), in the order
+ * of houle_get_positions; 0 for a particle with too few neighbours to define a gradient.
+ * Computed on each call (one pass over the neighbours). Needs len >= particle_count in
+ * 2D, particle_count * 3 in 3D. Errors as for houle_get_positions. Collective on an MPI
+ * simulation (the neighbours across a slab boundary are exchanged).
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `w` is NULL or holds `len` writable doubles.
+ */
+houle_status houle_get_vorticity(const houle_sim *sim, double *w, int64_t len);
+
+/**
  * Writes the number of probes of the scene to `*n`. Not collective.
  *
  * # Safety

@@ -1,5 +1,5 @@
 //! The particles' fields as a host reads them: houle_particle_count and houle_get_*
-//! (positions, velocities, densities, ids, pressures).
+//! (positions, velocities, densities, ids, pressures, vorticity).
 
 use super::ffi::{boundary, copy_to_buffer, out_ptr, write_out};
 use super::{houle_sim, houle_status, sim_ref};
@@ -125,5 +125,37 @@ pub unsafe extern "C" fn houle_get_pressures(
         let h = unsafe { sim_ref(sim) }?;
         // SAFETY: the caller's contract.
         unsafe { copy_to_buffer(&h.sim.pressures(), p, len, "p", "particle_count") }
+    })
+}
+
+/// Copies the vorticity ω = ∇ × u of the fluid particles (1/s; the finite particle method,
+/// docs/SCENE.md, "Vorticity") into the host-owned buffer `w` of `len` doubles: 1 value per
+/// particle in 2D (ω_z, counter-clockwise positive), 3 in 3D (interleaved), in the order
+/// of houle_get_positions; 0 for a particle with too few neighbours to define a gradient.
+/// Computed on each call (one pass over the neighbours). Needs len >= particle_count in
+/// 2D, particle_count * 3 in 3D. Errors as for houle_get_positions. Collective on an MPI
+/// simulation (the neighbours across a slab boundary are exchanged).
+///
+/// # Safety
+/// `sim` is NULL or a live handle; `w` is NULL or holds `len` writable doubles.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn houle_get_vorticity(
+    sim: *const houle_sim,
+    w: *mut f64,
+    len: i64,
+) -> houle_status {
+    boundary("houle_get_vorticity", || {
+        // SAFETY: the caller's contract.
+        let h = unsafe { sim_ref(sim) }?;
+        let need = if h.sim.dim() == 2 {
+            "particle_count"
+        } else {
+            "particle_count * 3"
+        };
+        // every rank computes before any checks its buffer: a bad buffer on one rank
+        // leaves no other waiting
+        let values = h.sim.vorticity();
+        // SAFETY: the caller's contract.
+        unsafe { copy_to_buffer(&values, w, len, "w", need) }
     })
 }

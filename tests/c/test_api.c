@@ -56,7 +56,8 @@ int main(int argc, char **argv)
     int64_t n = 0, steps = -1, i;
     int64_t in_column = 0, at_rest = 0, near_rho0 = 0, hydrostatic = 0;
     double t = -1, dt = -1, dt2 = -1, t_end = -1, p1, p1_i, front, front_i, *values;
-    double *xy, *uv, *rho, *p, x_lo = -7, x_hi = -7;
+    double *xy, *uv, *rho, *p, *w, x_lo = -7, x_hi = -7;
+    int64_t rotating = 0, curl_exact = 0;
     int64_t *ids, distinct = 0;
     char *seen;
     char name[16];
@@ -134,6 +135,32 @@ int main(int argc, char **argv)
     TRUE(at_rest == n);
     TRUE(near_rho0 == n);
     TRUE(hydrostatic == n);
+
+    /* vorticity: a rigid rotation at 0.5 rad/s has omega = 1 1/s wherever the fluid fills
+       the kernel's support away from the walls (the free surface included) */
+    w = (double *)malloc(sizeof(double) * (size_t)n);
+    if (!w) {
+        return 1;
+    }
+    for (i = 0; i < n; ++i) {
+        uv[2 * i] = -0.5 * (xy[2 * i + 1] - 0.3);
+        uv[2 * i + 1] = 0.5 * (xy[2 * i] - 0.6);
+    }
+    OK(houle_set_velocities(sim, uv, 2 * n));
+    OK(houle_get_vorticity(sim, w, n));
+    for (i = 0; i < n; ++i) {
+        if (xy[2 * i] > 0.06 && xy[2 * i + 1] > 0.06) {
+            rotating += 1;
+            curl_exact += fabs(w[i] - 1.0) < 1e-9;
+        }
+    }
+    TRUE(rotating > n / 2);
+    TRUE(curl_exact == rotating);
+    for (i = 0; i < 2 * n; ++i) {
+        uv[i] = 0.0;
+    }
+    OK(houle_set_velocities(sim, uv, 2 * n)); /* at rest again */
+    free(w);
 
     /* global ids: a permutation of 0 .. n-1 */
     ids = (int64_t *)malloc(sizeof(int64_t) * (size_t)n);

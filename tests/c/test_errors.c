@@ -138,6 +138,7 @@ int main(int argc, char **argv)
     EXPECT(houle_get_velocities(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_get_densities(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_get_pressures(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
+    EXPECT(houle_get_vorticity(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_probe_count(NULL, &index), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_probe_index(NULL, "p1", &index), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_probe_name(NULL, 0, name, 4), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
@@ -209,6 +210,9 @@ int main(int argc, char **argv)
     EXPECT(houle_get_velocities(good, buf, 3), HOULE_ERR_BUFFER_TOO_SHORT, "32 are needed");
     EXPECT(houle_get_densities(good, buf, n - 1), HOULE_ERR_BUFFER_TOO_SHORT, "rho");
     EXPECT(houle_get_pressures(good, buf, 0), HOULE_ERR_BUFFER_TOO_SHORT, "p has room for 0");
+    EXPECT(houle_get_vorticity(good, buf, n - 1), HOULE_ERR_BUFFER_TOO_SHORT,
+           "particle_count");
+    EXPECT(houle_get_vorticity(good, NULL, n), HOULE_ERR_NULL_ARGUMENT, "w");
     for (i = 0; i < 64; ++i) {
         ids[i] = -42;
     }

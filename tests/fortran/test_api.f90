@@ -127,6 +127,8 @@ program test_api
     call check(all(abs(rho/1000 - 1) < 0.01_c_double), 'houle_get_densities')
     call houle_get_pressures(sim, p, status=st)
     call check(st == HOULE_OK .and. all(p > -1 .and. p < 6200), 'houle_get_pressures')
+    call houle_get_vorticity(sim, p, status=st)
+    call check(st == HOULE_OK .and. all(p == 0), 'houle_get_vorticity: fluid at rest')
     short = -42
     call houle_get_positions(sim, short, status=st)
     call expect(st, HOULE_ERR_BUFFER_TOO_SHORT, 'xy has room for 2 values', 'short positions')
@@ -136,6 +138,8 @@ program test_api
     call expect(st, HOULE_ERR_BUFFER_TOO_SHORT, 'rho', 'short densities')
     call houle_get_pressures(sim, short, status=st)
     call expect(st, HOULE_ERR_BUFFER_TOO_SHORT, 'p has room', 'short pressures')
+    call houle_get_vorticity(sim, short, status=st)
+    call expect(st, HOULE_ERR_BUFFER_TOO_SHORT, 'w has room', 'short vorticity')
     call check(all(short == -42), 'short buffers untouched')
 
     ! ---- ids: a permutation of 0 .. n-1 (0-based, as in C) ----
