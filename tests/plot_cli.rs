@@ -99,3 +99,80 @@ fn houle_plot_draws_a_png_and_names_bad_input() {
     assert_eq!(png_size(&out.join("probes.png")), (1200, 700));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// `houle plot-field` (issue 14): a snapshot of the still tank with its plate, coloured by
+/// the vorticity, drawn with the plate of DIR/plates.vtp; the same through a .pvtp over the
+/// piece; bad fields, windows and plate files refused naming them.
+#[test]
+fn houle_plot_field_draws_a_snapshot_and_names_bad_input() {
+    let dir = std::env::temp_dir().join(format!("houle_plotfield_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/plate_still_tank.toml"
+    ))
+    .unwrap()
+    .replace(
+        "probe_interval = 0.05",
+        "probe_interval = 0.05\nvtk_interval = 0.05\nfields = [\"vorticity\", \"velocity\"]",
+    );
+    let sp = dir.join("s.toml");
+    std::fs::write(&sp, scene).unwrap();
+    let out = dir.join("run");
+    let (ok, err) = houle(&[
+        "run",
+        sp.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--end-time",
+        "0.05",
+        "--quiet",
+    ]);
+    assert!(ok, "{err}");
+    let snap = out.join("particles_000001.vtp");
+    let png = dir.join("w.png");
+    let plot = |snap: &Path, field: &str, extra: &[&str]| {
+        let mut args = vec![
+            "plot-field",
+            snap.to_str().unwrap(),
+            "--field",
+            field,
+            "--out",
+            png.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let run = cli::houle(&args);
+        (run.ok(), run.stdout, run.stderr)
+    };
+    let (ok, said, err) = plot(&snap, "vorticity", &["--width", "900"]);
+    assert!(ok, "{err}");
+    assert!(said.contains("1575 particles"), "{said}");
+    // 0.8 m by 0.2 m of particles: the height follows the aspect
+    let (w, h) = png_size(&png);
+    assert_eq!(w, 900);
+    assert!(h > 250 && h < 400, "{h}");
+    let (ok, said, err) = plot(&snap, "velocity", &["--window", "0.2,0.6,0.05,0.2"]);
+    assert!(ok && said.contains("velocity"), "{err}");
+    // a .pvtp over the piece reads the same particles
+    let pvtp = out.join("one.pvtp");
+    std::fs::write(
+        &pvtp,
+        "<VTKFile type=\"PPolyData\">\n<Piece Source=\"particles_000001.vtp\"/>\n</VTKFile>\n",
+    )
+    .unwrap();
+    let (ok, said, err) = plot(&pvtp, "vorticity", &[]);
+    assert!(ok && said.contains("1575 particles"), "{said} {err}");
+    let (ok, _, err) = plot(&snap, "density", &[]);
+    assert!(
+        !ok && err.contains("--field density") && err.contains("vorticity"),
+        "{err}"
+    );
+    let (ok, _, err) = plot(&snap, "vorticity", &["--window", "0.6,0.2,0,1"]);
+    assert!(!ok && err.contains("--window"), "{err}");
+    let (ok, _, err) = plot(&snap, "vorticity", &["--range", "1"]);
+    assert!(!ok && err.contains("--range"), "{err}");
+    std::fs::write(out.join("plates.vtp"), "not a vtp").unwrap();
+    let (ok, _, err) = plot(&snap, "vorticity", &[]);
+    assert!(!ok && err.contains("plates.vtp"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -30,6 +30,7 @@ mod analysis_json;
 mod paddle_theory;
 mod plate_theory;
 mod plot;
+mod plot_field;
 mod reflect;
 mod schedule;
 mod sea_state;
@@ -72,6 +73,13 @@ enum Command {
     /// Every column but time, or those of --columns, against time; the labels need a
     /// TrueType font ($HOULE_FONT, else DejaVu Sans of Debian's fonts-dejavu-core).
     Plot(plot::PlotArgs),
+    /// A 2D snapshot's particles coloured by one field, as a PNG.
+    ///
+    /// SNAPSHOT is a .vtp of `houle run` (or the .pvtp of an MPI run); --field names one
+    /// of its arrays (the scene's output.fields: vorticity, pressure, ...; a vector by its
+    /// magnitude). A field of both signs gets a diverging colour map symmetric about zero,
+    /// else a sequential one; the plates of DIR/plates.vtp are drawn in grey.
+    PlotField(plot_field::PlotFieldArgs),
     /// Reflection and transmission of a thin submerged horizontal plate, linear theory.
     ///
     /// Prints the reflection and transmission coefficients (--json: an object with
@@ -526,6 +534,7 @@ fn main() -> ExitCode {
         Command::Reflect(args) => reflect::run(args),
         Command::SeaState(args) => sea_state::run(args),
         Command::Plot(args) => plot::run(args),
+        Command::PlotField(args) => plot_field::run(args),
         Command::PlateTheory(args) => plate_theory::run(args),
         Command::PaddleTheory(args) => paddle_theory::run(args),
     };

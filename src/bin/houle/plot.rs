@@ -30,7 +30,7 @@ const FONTS: [&str; 3] = [
     "/usr/share/fonts/dejavu/DejaVuSans.ttf",
 ];
 
-fn register_font() -> Result<(), String> {
+pub(crate) fn register_font() -> Result<(), String> {
     let (path, bytes) = match std::env::var("HOULE_FONT") {
         Ok(p) => {
             let b = std::fs::read(&p).map_err(|e| format!("HOULE_FONT = {p}: cannot read: {e}"))?;
