@@ -197,6 +197,36 @@ pub fn face_points(b: &PlateBox<2>, dx: f64) -> Vec<FacePoint<2>> {
     out
 }
 
+/// The viscous traction μ (∇u + ∇uᵀ) n (x, y; N/m²) at face point `q` (n its outward
+/// normal), ∇u by the finite particle method over what a particle there sees (zero where
+/// it is not defined).
+pub fn viscous_traction(
+    nb: &Neighborhood<2>,
+    kernel: &Kernel,
+    q: &FacePoint<2>,
+    mu: f64,
+) -> [f64; 2] {
+    let Some(g) = crate::vorticity::velocity_gradient(nb, kernel, &q.at, sees(nb, &q.at)) else {
+        return [0.0; 2];
+    };
+    let b = q.axis;
+    std::array::from_fn(|a| mu * q.sign * (g[a][b] + g[b][a]))
+}
+
+/// The force (x, y) and moment about `centre` of the tractions `t` read at the face
+/// points `pts` (summed in their order): F = Σ t dA, M = Σ (x − c) × dF.
+pub fn plate_traction_load(pts: &[FacePoint<2>], t: &[[f64; 2]], centre: &Vect<2>) -> [f64; 3] {
+    let (mut fx, mut fy, mut m) = (0.0, 0.0, 0.0);
+    for (q, t) in pts.iter().zip(t) {
+        let df = [t[0] * q.area, t[1] * q.area];
+        let r = q.on - centre;
+        fx += df[0];
+        fy += df[1];
+        m += r[0] * df[1] - r[1] * df[0];
+    }
+    [fx, fy, m]
+}
+
 /// The pressure force (x, y) and moment about `centre` of the pressures `p` read at the
 /// face points `pts` (summed in their order): F = −Σ p n dA, M = Σ (x − c) × dF.
 pub fn plate_load(pts: &[FacePoint<2>], p: &[f64], centre: &Vect<2>) -> [f64; 3] {

@@ -320,13 +320,22 @@ impl Simulation {
     pub fn plate_names(&self) -> Vec<String> {
         dispatch!(self, s => s.scene().plate.iter().map(|p| p.name.clone()).collect())
     }
-    /// The pressure force (x, y, z; z = 0 in 2D, N per metre of span) and its moment about
+    /// The force (x, y, z; z = 0 in 2D, N per metre of span: the pressure's and, on a
+    /// no-slip plate, the viscous stress's) and its moment about
     /// the plate's centre (N·m/m) on the plate called `name` at the current time, or None
     /// when the scene has no such plate. Collective on several ranks.
     pub fn plate_force(&self, name: &str) -> Option<([f64; 3], f64)> {
         dispatch!(self, s => s.plate_index(name).map(|k| {
             let l = s.plate_force(k);
             ([l[0], l[1], 0.0], l[2])
+        }))
+    }
+    /// The force on the plate called `name` in its two parts, pressure and viscous (x, y, z;
+    /// z = 0 in 2D; N/m), each with its moment about the plate's centre (N·m/m); the viscous
+    /// part is zero on a slip plate. None when the scene has no such plate. Collective.
+    pub fn plate_force_parts(&self, name: &str) -> Option<[([f64; 3], f64); 2]> {
+        dispatch!(self, s => s.plate_index(name).map(|k| {
+            s.plate_force_parts(k).map(|l| ([l[0], l[1], 0.0], l[2]))
         }))
     }
     /// Whether an instability stopped the simulation.

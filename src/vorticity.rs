@@ -38,6 +38,17 @@ pub fn velocity_gradient<const D: usize>(
     point: &Vect<D>,
     seen: impl Fn(usize, &Vect<D>) -> f64,
 ) -> Option<[[f64; D]; D]> {
+    velocity_and_gradient(nb, kernel, point, seen).map(|(_, g)| g)
+}
+
+/// The velocity at `point` and ∂u_a/∂x_b there, as [a][b], solved together (exact for a
+/// linear field, one-sided supports included); None where the moments are singular.
+pub fn velocity_and_gradient<const D: usize>(
+    nb: &Neighborhood<D>,
+    kernel: &Kernel,
+    point: &Vect<D>,
+    seen: impl Fn(usize, &Vect<D>) -> f64,
+) -> Option<(Vect<D>, [[f64; D]; D])> {
     let h = kernel.h;
     let s2 = kernel.support() * kernel.support();
     // rows and columns 0..=D used; the rest is the identity (and zero right-hand sides)
@@ -88,10 +99,11 @@ pub fn velocity_gradient<const D: usize>(
         return None;
     }
     let x = lu.solve(&rhs)?;
-    // row 1 + b, column a: ∂u_a/∂(x_b / h)
-    Some(std::array::from_fn(|a| {
-        std::array::from_fn(|b| x[(1 + b, a)] / h)
-    }))
+    // row 0, column a: u_a; row 1 + b, column a: ∂u_a/∂(x_b / h)
+    Some((
+        Vect::<D>::from_fn(|a, _| x[(0, a)]),
+        std::array::from_fn(|a| std::array::from_fn(|b| x[(1 + b, a)] / h)),
+    ))
 }
 
 /// ω from a velocity gradient (`components(D)` values).

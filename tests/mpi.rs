@@ -741,6 +741,36 @@ fn plate_stream_is_bitwise_serial_on_2_and_3_ranks_across_the_periodic_seam() {
     );
 }
 
+/// No-slip plates (issue 14): scenes/plate_stream.toml with the laminar viscosity and a
+/// no-slip plate, whose nodes read their viscous velocity by the finite particle method at
+/// their mirror points on the rank owning each: the slabs cut the plate and wrap round the
+/// periodic x; every particle's bits, dt and the probes, the plate's force (viscous part
+/// included) are the serial run's on 1, 2 and 3 ranks.
+#[test]
+fn no_slip_plate_stream_is_bitwise_serial_on_1_2_3_ranks() {
+    let text = std::fs::read_to_string(Path::new(ROOT).join("scenes/plate_stream.toml")).unwrap();
+    let from = ["viscosity = { artificial = 0.01 }", "wall = \"slip\""];
+    assert!(from.iter().all(|f| text.contains(f)));
+    let text = text
+        .replace(from[0], "viscosity = { artificial = 0.01, laminar = 1e-4 }")
+        .replace(from[1], "wall = \"no_slip\"");
+    let sc = tmp("no_slip_stream.toml");
+    std::fs::write(&sc, text).unwrap();
+    let args = [
+        "--end-time",
+        "0.3",
+        "--probe-every",
+        "10",
+        "--rebalance",
+        "13",
+    ];
+    let serial = run(0, 1, &sc, "no_slip_serial.txt", &args);
+    for ranks in [1, 2, 3] {
+        let m = run(ranks, 1, &sc, &format!("no_slip_{ranks}.txt"), &args);
+        assert_same(&serial, &m, &format!("no-slip plate stream, {ranks} ranks"));
+    }
+}
+
 /// A plate scene over 0.3 s, rebalanced every 13 steps: every particle's bits, dt and the
 /// probes after every 10th step on 2 and 3 ranks are the serial run's.
 fn plate_scene_is_bitwise_serial_on_2_and_3_ranks(scene: &str, tag: &str, what: &str) {

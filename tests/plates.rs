@@ -54,14 +54,14 @@ fn bad_plates_are_refused_naming_the_key_and_value() {
             with("max = [0.55, 0.15]", "max = [0.55, 0.145]"),
             "smaller than numerics.dx",
         ),
-        // an unknown wall kind, and the one not built yet
+        // an unknown wall kind, and no-slip without the laminar viscosity
         (
             with("name = \"plate\"", "name = \"plate\"\nwall = \"sticky\""),
             "plate[0].wall = \"sticky\"",
         ),
         (
             with("name = \"plate\"", "name = \"plate\"\nwall = \"no_slip\""),
-            "immersed boundary",
+            "needs the laminar viscosity",
         ),
         // a bad name, used twice
         (

@@ -88,6 +88,9 @@ pub struct Plates<const D: usize> {
     pub band: f64,
     /// the faces' fixed ghost nodes (`nodes`)
     nodes: Vec<PlateNode<D>>,
+    /// per plate, None for a slip plate, or the surface velocity of a no-slip one (its
+    /// nodes then give the laminar viscosity 2 U − u, `node_viscous_velocity`)
+    pub no_slip: Vec<Option<Vect<D>>>,
 }
 
 impl<const D: usize> Default for Plates<D> {
@@ -97,6 +100,7 @@ impl<const D: usize> Default for Plates<D> {
             support: 0.0,
             band: 0.0,
             nodes: Vec::new(),
+            no_slip: Vec::new(),
         }
     }
 }
@@ -112,7 +116,19 @@ impl<const D: usize> Plates<D> {
                 max: std::array::from_fn(|k| p.max[k]),
             })
             .collect();
-        Self::new(boxes, support, dx)
+        let mut p = Self::new(boxes, support, dx);
+        p.no_slip = scene
+            .plate
+            .iter()
+            .map(|q| {
+                q.no_slip().then(|| {
+                    q.velocity
+                        .as_ref()
+                        .map_or(Vect::zeros(), |u| Vect::from_fn(|k, _| u[k]))
+                })
+            })
+            .collect();
+        p
     }
 
     /// The plates `boxes` for a kernel support and a particle spacing dx: the corner band
@@ -123,9 +139,16 @@ impl<const D: usize> Plates<D> {
             support,
             band: BAND * dx,
             nodes: Vec::new(),
+            no_slip: Vec::new(),
         };
+        p.no_slip = vec![None; p.boxes.len()];
         p.nodes = p.lattice_nodes(dx);
         p
+    }
+
+    /// Whether any plate is no-slip.
+    pub fn any_no_slip(&self) -> bool {
+        self.no_slip.iter().any(Option::is_some)
     }
 
     /// The nodes of every face (see the module's notes): the points of the lattice

@@ -13,10 +13,14 @@ pub struct PlateSpec {
     pub name: String,
     pub min: Vec<f64>,
     pub max: Vec<f64>,
-    /// The condition on its faces: "slip" (the only one so far; "no_slip" needs the
-    /// immersed boundary).
+    /// The condition on its faces: "slip" or "no_slip" (the faces' nodes give the laminar
+    /// viscosity 2 U − u: `boundary::plates`).
     #[serde(default = "default_wall")]
     pub wall: String,
+    /// The velocity of a no-slip plate's surface (m/s, along the plate: zero along its
+    /// thinnest axis); its box stays where it is (a plate sliding along itself, a belt).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity: Option<Vec<f64>>,
 }
 
 fn default_wall() -> String {
@@ -24,6 +28,18 @@ fn default_wall() -> String {
 }
 
 impl PlateSpec {
+    /// Whether its faces are no-slip.
+    pub fn no_slip(&self) -> bool {
+        self.wall == "no_slip"
+    }
+
+    /// Its thinnest axis (the first of equal ones).
+    pub fn thin_axis(&self) -> usize {
+        (0..self.min.len())
+            .min_by(|&a, &b| (self.max[a] - self.min[a]).total_cmp(&(self.max[b] - self.min[b])))
+            .unwrap_or(0)
+    }
+
     /// The plate's centre.
     pub fn centre(&self) -> Vec<f64> {
         self.min
@@ -115,21 +131,43 @@ impl Scene {
             match p.wall.as_str() {
                 "slip" => {}
                 "no_slip" => {
-                    return err(format!(
-                        "plate[{k}].wall = \"no_slip\" ({}): no-slip plates need the immersed \
-                         boundary, not built yet; use \"slip\"",
-                        p.name
-                    ));
+                    if self.numerics.viscosity.laminar.is_none() {
+                        return err(format!(
+                            "plate[{k}].wall = \"no_slip\" ({}): needs the laminar viscosity \
+                             (numerics.viscosity = {{ laminar = ν }}), the only term that feels \
+                             a wall's tangential condition",
+                            p.name
+                        ));
+                    }
                 }
                 w => {
                     return err(format!(
-                        "plate[{k}].wall = {w:?} ({}): must be \"slip\"",
+                        "plate[{k}].wall = {w:?} ({}): must be \"slip\" or \"no_slip\"",
                         p.name
                     ));
                 }
             }
             check_vec(&format!("plate[{k}].min"), &p.min, d)?;
             check_vec(&format!("plate[{k}].max"), &p.max, d)?;
+            if let Some(u) = &p.velocity {
+                let key = format!("plate[{k}].velocity");
+                check_vec(&key, u, d)?;
+                if !p.no_slip() && u.iter().any(|c| *c != 0.0) {
+                    return err(format!(
+                        "{key} = {u:?} ({}): a slip plate's motion along itself drives nothing; \
+                         set plate[{k}].wall = \"no_slip\"",
+                        p.name
+                    ));
+                }
+                let a = p.thin_axis();
+                if u[a] != 0.0 {
+                    return err(format!(
+                        "{key} = {u:?} ({}): a plate moves along itself only (its box stays); \
+                         component {a}, across its thickness, must be 0",
+                        p.name
+                    ));
+                }
+            }
             for a in 0..d {
                 let thick = p.max[a] - p.min[a];
                 if thick / dx < 1.0 - 1e-9 {

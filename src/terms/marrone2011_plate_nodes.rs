@@ -20,11 +20,18 @@ use crate::neighbors::Vect;
 use rayon::prelude::*;
 
 impl<const D: usize> Neighborhood<D> {
-    /// Values per node in `plate_node_values`: the pressure, the density and the velocity.
-    pub const NODE_VALUES: usize = D + 2;
+    /// Values per node in `plate_node_values`: the pressure, the density and the velocity;
+    /// with a no-slip plate, then the velocity the laminar viscosity sees.
+    pub fn node_values(&self, walls: &Walls<D>) -> usize {
+        if walls.plates.any_no_slip() {
+            2 * D + 2
+        } else {
+            D + 2
+        }
+    }
 
     /// The state of every plate node read on this neighbourhood, in node order
-    /// (`NODE_VALUES` per node: p, ρ, u), or negative infinities for the nodes whose
+    /// (`node_values` per node: p, ρ, u[, the viscous u]), or negative infinities for the nodes whose
     /// mirror point `read` declines (another rank's).
     pub fn plate_node_values(
         &self,
@@ -35,7 +42,7 @@ impl<const D: usize> Neighborhood<D> {
         read: impl Fn(&Vect<D>) -> bool + Sync,
     ) -> Vec<f64> {
         let nodes = walls.plates.nodes();
-        let w = Self::NODE_VALUES;
+        let w = self.node_values(walls);
         let mut out = vec![0.0; nodes.len() * w];
         out.par_chunks_mut(w)
             .zip(nodes.par_iter())
@@ -47,7 +54,11 @@ impl<const D: usize> Neighborhood<D> {
                 let (p, rho, u) = self.read_node(walls, kernel, eos, mass, g);
                 o[0] = p;
                 o[1] = rho;
-                o[2..].copy_from_slice(u.as_slice());
+                o[2..2 + D].copy_from_slice(u.as_slice());
+                if w > D + 2 {
+                    let vv = self.node_viscous_velocity(walls, kernel, g, &u);
+                    o[2 + D..].copy_from_slice(vv.as_slice());
+                }
             });
         out
     }
@@ -103,18 +114,56 @@ impl<const D: usize> Neighborhood<D> {
         (sp / sw, sr / sw, u)
     }
 
+    /// The velocity node `g` gives the laminar viscosity (`u`: its slip velocity): `u` on
+    /// a slip plate; on a no-slip one, tangentially, 2 U − u(m), with U the plate's surface
+    /// velocity and u(m) the velocity at the mirror point by the finite particle method
+    /// (`crate::vorticity`), exact for a linear profile, whereas the Shepard reading over
+    /// the one-sided support there is biased away from the face by about a spacing and
+    /// gave the wall shear of Stokes' first problem 6 % low at every resolution
+    /// (tests/no_slip_plates.rs). The linear reading of the mirror point is that of
+    /// Marrone et al. (2011), there by MLS.
+    fn node_viscous_velocity(
+        &self,
+        walls: &Walls<D>,
+        kernel: &Kernel,
+        g: &PlateNode<D>,
+        u: &Vect<D>,
+    ) -> Vect<D> {
+        let plates = &walls.plates;
+        let Some(wall) = plates.no_slip[g.face / (2 * D)] else {
+            return *u;
+        };
+        let m = g.mirror;
+        let tags = &self.tags;
+        let seen = |slot: usize, x: &Vect<D>| match tags[slot] {
+            0 => 1.0,
+            1 => plates.weight(&m, 1, x, 1),
+            _ => 0.0,
+        };
+        let um = crate::vorticity::velocity_and_gradient(self, kernel, &m, seen)
+            .map_or(*u, |(um, _)| um);
+        Vect::from_fn(|k, _| {
+            if k == g.axis {
+                u[k]
+            } else {
+                2.0 * wall[k] - um[k]
+            }
+        })
+    }
+
     /// Writes the plate nodes' states (`plate_node_values`, complete) into their slots.
     pub fn set_plate_nodes(&mut self, values: &[f64], mass: f64) {
-        let w = Self::NODE_VALUES;
+        let w = values.len() / self.node_slot.len().max(1);
         let st = self.stride;
         for (n, &s) in self.node_slot.iter().enumerate() {
             let o = &values[n * w..(n + 1) * w];
             let s = s as usize;
             let (p, rho) = (o[0], o[1]);
+            let vv = if w > D + 2 { &o[2 + D..] } else { &o[2..2 + D] };
             for k in 0..D {
                 self.data[(D + k) * st + s] = o[2 + k];
                 if self.with_vv {
-                    self.data[(self.vv_base + k) * st + s] = o[2 + k];
+                    self.data[(self.vv_base + k) * st + s] = vv[k];
                 }
             }
             self.data[2 * D * st + s] = mass / rho;

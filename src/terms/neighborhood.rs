@@ -371,6 +371,7 @@ impl<const D: usize> Neighborhood<D> {
         } else {
             if self.plates.boxes != walls.plates.boxes
                 || self.plates.support != walls.plates.support
+                || self.plates.no_slip != walls.plates.no_slip
             {
                 self.plates = walls.plates.clone();
             }
