@@ -69,6 +69,7 @@ module houle
     public :: houle_set_positions
     public :: houle_set_wavemaker, houle_get_wavemaker, houle_reflection
     public :: houle_plate_force
+    public :: houle_plate_force_parts
 
     !> Positions (m) into a rank-1 array (interleaved) or a (dim, n) array.
     interface houle_get_positions
@@ -193,6 +194,15 @@ module houle
             real(c_double), intent(inout) :: force(3), moment
             integer(c_int32_t) :: s
         end function c_houle_plate_force
+
+        function c_houle_plate_force_parts(sim, name, pressure, viscous) &
+            bind(C, name="houle_plate_force_parts") result(s)
+            import :: c_ptr, c_char, c_double, c_int32_t
+            type(c_ptr), value :: sim
+            character(kind=c_char), intent(in) :: name(*)
+            real(c_double), intent(inout) :: pressure(3), viscous(3)
+            integer(c_int32_t) :: s
+        end function c_houle_plate_force_parts
 
         function c_houle_get_slab(sim, x_lo, x_hi) bind(C, name="houle_get_slab") result(s)
             import :: c_ptr, c_double, c_int32_t
@@ -676,8 +686,9 @@ contains
         call finish(c_houle_reflection(sim, to_c(name), kr, h_incident, h_reflected), status)
     end subroutine houle_reflection
 
-    !> The pressure force (N/m: x, y and a zero third component in 2D) on the plate `name`
-    !> ([[plate]]) and its moment about the plate's centre (N m/m), now. Collective.
+    !> The force (N/m: x, y and a zero third component in 2D) on the plate `name`
+    !> ([[plate]]; pressure, plus the viscous stress on a no-slip plate) and its moment
+    !> about the plate's centre (N m/m), now. Collective.
     subroutine houle_plate_force(sim, name, force, moment, status)
         type(c_ptr), intent(in) :: sim
         character(len=*), intent(in) :: name
@@ -685,6 +696,17 @@ contains
         integer, intent(out), optional :: status
         call finish(c_houle_plate_force(sim, to_c(name), force, moment), status)
     end subroutine houle_plate_force
+
+    !> The two parts of the force on the plate `name` (N/m, x, y and a zero third
+    !> component in 2D): the pressure's and the viscous stress's (zero on a slip plate);
+    !> their sum is houle_plate_force's. Collective.
+    subroutine houle_plate_force_parts(sim, name, pressure, viscous, status)
+        type(c_ptr), intent(in) :: sim
+        character(len=*), intent(in) :: name
+        real(c_double), intent(inout) :: pressure(3), viscous(3)
+        integer, intent(out), optional :: status
+        call finish(c_houle_plate_force_parts(sim, to_c(name), pressure, viscous), status)
+    end subroutine houle_plate_force_parts
 
     ! ---- state ------------------------------------------------------------------------------
 

@@ -556,11 +556,12 @@ houle_status houle_set_velocities(houle_sim *sim, const double *uv, int64_t len)
 houle_status houle_set_positions(houle_sim *sim, const double *x, int64_t len);
 
 /**
- * Writes the pressure force on the plate called `name` (`[[plate]]`) at the current time
+ * Writes the force on the plate called `name` (`[[plate]]`) at the current time
  * to `force[0..3]` (N per metre of span in 2D: x, y, and a zero third component) and its
  * moment about the plate's centre to `*moment` (N·m/m, counter-clockwise positive): the
- * faces' pressures, read just outside each face, integrated over the faces (the `force`
- * probe's columns). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (not
+ * faces' pressures, read just outside each face, integrated over the faces, plus on a
+ * no-slip plate the viscous stress read at the same points (the `force` probe's columns;
+ * the parts: houle_plate_force_parts). Errors: HOULE_ERR_NULL_ARGUMENT, HOULE_ERR_INVALID_ARGUMENT (not
  * UTF-8), HOULE_ERR_NOT_FOUND (the message lists the scene's plates), HOULE_ERR_PANIC;
  * the outputs are then untouched. Collective on an MPI simulation (the same name on every
  * rank): every rank gets the same values, bitwise, whatever the decomposition.
@@ -570,6 +571,21 @@ houle_status houle_set_positions(houle_sim *sim, const double *x, int64_t len);
  * points to 3 writable doubles; `moment` is NULL or writable.
  */
 houle_status houle_plate_force(const houle_sim *sim, const char *name, double *force, double *moment);
+
+/**
+ * Writes the two parts of the force on the plate called `name` at the current time:
+ * `pressure[0..3]`, the faces' pressures integrated (houle_plate_force's force on a slip
+ * plate), and `viscous[0..3]`, the viscous stress μ (∇u + ∇uᵀ) n integrated over the faces
+ * (zero on a slip plate; N/m in 2D, zero third components); their sum is
+ * houle_plate_force's force. Errors as houle_plate_force's, the outputs then untouched.
+ * Collective on an MPI simulation: the same values on every rank, bitwise, whatever the
+ * decomposition.
+ *
+ * # Safety
+ * `sim` is NULL or a live handle; `name` is NULL or NUL-terminated; `pressure` and
+ * `viscous` are NULL or point to 3 writable doubles each.
+ */
+houle_status houle_plate_force_parts(const houle_sim *sim, const char *name, double *pressure, double *viscous);
 
 /**
  * Writes the number of warnings of the simulation to `*n` (0 when there are none): those

@@ -397,6 +397,54 @@ fn the_wavemaker_and_the_reflection_through_the_c_abi() {
     }
 }
 
+/// houle_plate_force_parts on the no-slip plate of tests/data/stokes_plate.toml: the
+/// parts are the library's, and they sum to houle_plate_force's force; bad input refused.
+#[test]
+fn a_plate_force_in_parts_through_the_c_abi() {
+    let text = std::fs::read_to_string("tests/data/stokes_plate.toml").unwrap();
+    let sim = create(&text).unwrap();
+    let mut rust = houle::Simulation::from_toml_str(&text).unwrap();
+    rust.advance(0.001).unwrap();
+    let [(want_p, _), (want_v, _)] = rust.plate_force_parts("plate").unwrap();
+    unsafe {
+        assert_eq!(
+            houle_advance(sim, 0.001),
+            houle_status::HOULE_OK,
+            "{}",
+            message()
+        );
+        let (mut p, mut v) = ([7.0f64; 3], [7.0f64; 3]);
+        assert_eq!(
+            houle_plate_force_parts(sim, c"plate".as_ptr(), p.as_mut_ptr(), v.as_mut_ptr()),
+            houle_status::HOULE_OK,
+            "{}",
+            message()
+        );
+        assert_eq!((p, v), (want_p, want_v));
+        // the plate drags the water along x: the water holds it back
+        assert!(v[0] < 0.0 && v[2] == 0.0, "{v:?}");
+        let (mut f, mut m) = ([7.0f64; 3], 7.0f64);
+        assert_eq!(
+            houle_plate_force(sim, c"plate".as_ptr(), f.as_mut_ptr(), &mut m),
+            houle_status::HOULE_OK
+        );
+        assert_eq!(f, [p[0] + v[0], p[1] + v[1], 0.0]);
+        let mut g = [7.0f64; 3];
+        assert_eq!(
+            houle_plate_force_parts(sim, c"nope".as_ptr(), g.as_mut_ptr(), v.as_mut_ptr()),
+            houle_status::HOULE_ERR_NOT_FOUND
+        );
+        assert!(message().contains("plates are: plate"), "{}", message());
+        assert_eq!(
+            houle_plate_force_parts(sim, c"plate".as_ptr(), g.as_mut_ptr(), ptr::null_mut()),
+            houle_status::HOULE_ERR_NULL_ARGUMENT
+        );
+        assert!(message().contains("viscous is NULL"), "{}", message());
+        assert_eq!(g, [7.0; 3]);
+        houle_destroy(sim);
+    }
+}
+
 #[test]
 fn a_plate_force_through_the_c_abi() {
     let text = std::fs::read_to_string("tests/data/plate_still_tank.toml").unwrap();

@@ -42,7 +42,7 @@ pub use particles::{
     houle_get_densities, houle_get_ids, houle_get_positions, houle_get_pressures,
     houle_get_velocities, houle_particle_count,
 };
-pub use plates::houle_plate_force;
+pub use plates::{houle_plate_force, houle_plate_force_parts};
 pub use probes::{
     houle_get_probe_values, houle_probe, houle_probe_by_index, houle_probe_count,
     houle_probe_index, houle_probe_name,

@@ -139,6 +139,8 @@ int main(int argc, char **argv)
     EXPECT(houle_get_densities(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_get_pressures(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_get_vorticity(NULL, buf, 64), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
+    EXPECT(houle_plate_force_parts(NULL, "plate", buf, buf + 3), HOULE_ERR_NULL_ARGUMENT,
+           "sim is NULL");
     EXPECT(houle_probe_count(NULL, &index), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_probe_index(NULL, "p1", &index), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");
     EXPECT(houle_probe_name(NULL, 0, name, 4), HOULE_ERR_NULL_ARGUMENT, "sim is NULL");

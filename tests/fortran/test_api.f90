@@ -303,6 +303,8 @@ program test_api
     call expect(st, HOULE_ERR_INVALID_ARGUMENT, 'no analysis "R"', 'houle_reflection, no analysis')
     call houle_plate_force(small, 'plate', pforce, value, status=st)
     call expect(st, HOULE_ERR_NOT_FOUND, 'no plate named', 'houle_plate_force, no plate')
+    call houle_plate_force_parts(small, 'plate', pforce, pforce, status=st)
+    call expect(st, HOULE_ERR_NOT_FOUND, 'no plate named', 'houle_plate_force_parts, no plate')
 
     call houle_destroy(small)
     call houle_destroy(sim)
