@@ -1,7 +1,9 @@
 //! The particle snapshot of 100,000 particles (the dam break of scenes/dam_break.toml at
 //! dx = 0.0026833 m, 99,681 particles, after 2e-4 s): its size and write time as VTK XML PolyData (the
 //! default, `.vtp`) and as legacy ASCII VTK (`.vtk`), alternating, five writes of each;
-//! the median time is printed, never asserted.
+//! the median time is printed, never asserted. Then the vorticity field's cost: five
+//! `Simulation::vorticity` calls (what a snapshot with "vorticity" among output.fields
+//! adds) against five steps, alternating, medians.
 //!
 //!   cargo bench --bench snapshots
 
@@ -43,4 +45,19 @@ fn main() {
         median(&mut tl)
     );
     let _ = std::fs::remove_dir_all(&dir);
+    let (mut tw, mut ts) = (Vec::new(), Vec::new());
+    for _ in 0..5 {
+        let t = Instant::now();
+        let w = sim.vorticity();
+        tw.push(t.elapsed().as_secs_f64());
+        assert_eq!(w.len(), sim.particle_count());
+        let t = Instant::now();
+        sim.step().unwrap();
+        ts.push(t.elapsed().as_secs_f64());
+    }
+    let (w, st) = (median(&mut tw), median(&mut ts));
+    println!(
+        "vorticity: {w:.4} s against a step's {st:.4} s (medians of 5): {:.2} steps",
+        w / st
+    );
 }

@@ -18,7 +18,8 @@
 # density diffusion, the left wall at the water's end, no paddle, zone or gauges), then with
 # the paddle (first and second order, with active absorption, with a wavemaker probe),
 # the damping zone, the 31 gauges, and as shipped at that dx and length. The dam break's
-# variants include a plate, and the plate with a force probe.
+# variants include a plate, and the plate with a force probe; a slip and a no-slip plate
+# with the laminar viscosity; snapshots every 0.001 s without and with the vorticity field.
 #
 #   scripts/bench_features.sh [SIM [THREADS [ROUNDS]]]        # 0.2 1 3
 #   BASE=/path/to/old/houle [BASE_VARIANTS=bare] scripts/bench_features.sh ...
@@ -90,11 +91,21 @@ variants = {
         + '\n[[probe]]\nname = "f"\nkind = "force"\nplate = "plate"\n' + out,
     "shipped": shipped,
 }
+# issue 14: a no-slip plate against a slip one (both with the laminar viscosity it needs),
+# and snapshots every 0.001 s (about one per 11 steps) without and with the vorticity field
+plate = '\n[[plate]]\nname = "plate"\nmin = [2.4, 0.3]\nmax = [2.448, 0.324]\n'
+laminar = with_numerics("viscosity = { laminar = 1.0e-4 }")
+variants["plate_laminar"] = laminar + plate
+variants["plate_no_slip"] = laminar + plate + 'wall = "no_slip"\n'
+snap = out + "vtk_interval = 0.001\n"
+variants["snapshots"] = bare + snap
+variants["snapshots_vorticity"] = bare + snap + 'fields = ["velocity", "density", "pressure", "id", "vorticity"]\n'
 for name, t in variants.items():
     open(f"{sys.argv[2]}/{name}.toml", "w").write(t)
 PY
 names=(bare artificial_viscosity laminar_viscosity delta_molteni delta_fourtakas no_slip_bed
-       probe_pressure probe_velocity probe_elevation probe_front plate probe_force shipped)
+       probe_pressure probe_velocity probe_elevation probe_front plate probe_force shipped
+       plate_laminar plate_no_slip snapshots snapshots_vorticity)
 fi
 # VARIANTS="bare plate probe_force": only these (bare is always run: the ratios need it)
 if [ -n "${VARIANTS:-}" ]; then

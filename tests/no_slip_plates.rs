@@ -87,7 +87,11 @@ fn measure(sim: &Simulation, per_t: usize, below_moving: bool) -> Stokes {
     }
     let tau = U / (std::f64::consts::PI * NU * t).sqrt(); // per μ
     let col = |n: &str| sim.probe_values()[sim.probe_index(n).unwrap()];
-    let [_, (viscous, _)] = sim.plate_force_parts("plate").unwrap();
+    let [(pressure, pm), (viscous, vm)] = sim.plate_force_parts("plate").unwrap();
+    // the force probe: the total, then the viscous part
+    let f = ["F_x", "F_y", "F_moment", "F_viscous_x", "F_viscous_y"].map(col);
+    let total = [pressure[0] + viscous[0], pressure[1] + viscous[1], pm + vm];
+    assert_eq!(f, [total[0], total[1], total[2], viscous[0], viscous[1]]);
     let mu = 1000.0 * NU;
     Stokes {
         profile,

@@ -319,7 +319,14 @@ impl Scene {
                     .iter()
                     .position(|q| Some(&q.name) == p.plate.as_ref());
                 let centre = k.map_or(vec![0.0; d], |k| self.plate[k].centre());
-                for (c, suffix) in ["x", "y", "moment"].iter().enumerate() {
+                // a no-slip plate's columns add the viscous part of the force
+                let parts = if k.is_some_and(|k| self.plate[k].no_slip()) {
+                    5
+                } else {
+                    3
+                };
+                let suffixes = ["x", "y", "moment", "viscous_x", "viscous_y"];
+                for (c, suffix) in suffixes.iter().enumerate().take(parts) {
                     out.push(ProbeColumn {
                         plate: k,
                         ..column(format!("{}_{suffix}", p.name), centre.clone(), c)

@@ -39,17 +39,15 @@ impl<const D: usize> Solver<D> {
         nb.set_plate_nodes(&values, self.pp.mass);
     }
 
-    /// The force (x, y) and moment about its centre of every plate, from the neighbourhood
-    /// `nb` of the current state: the pressure part plus, on a no-slip plate, the viscous
-    /// one (`plate_load_parts`).
-    pub(super) fn plate_loads(&self, nb: &Neighborhood<D>) -> Vec<[f64; 3]> {
+    /// Per plate, the `force` probe's columns: the force (x, y) and moment, the pressure's
+    /// plus on a no-slip plate the viscous one's (`plate_load_parts`), then on a no-slip plate the viscous force's x and y.
+    pub(super) fn plate_force_columns(&self, nb: &Neighborhood<D>) -> Vec<[f64; 5]> {
         self.plate_load_parts(nb)
             .into_iter()
             .zip(&self.walls.plates.no_slip)
             .map(|([p, v], ns)| match ns {
-                // a slip plate's load is its pressure load, bit for bit
-                None => p,
-                Some(_) => std::array::from_fn(|k| p[k] + v[k]),
+                None => [p[0], p[1], p[2], 0.0, 0.0],
+                Some(_) => [p[0] + v[0], p[1] + v[1], p[2] + v[2], v[0], v[1]],
             })
             .collect()
     }

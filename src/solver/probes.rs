@@ -19,7 +19,7 @@ impl<const D: usize> Solver<D> {
         let with_force = self.columns.iter().any(|c| c.kind == ProbeKind::Force);
         self.collective(needs_nb, |nb, halo, owned| {
             let loads = if with_force {
-                self.plate_loads(nb)
+                self.plate_force_columns(nb)
             } else {
                 Vec::new()
             };
