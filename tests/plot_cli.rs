@@ -153,6 +153,13 @@ fn houle_plot_field_draws_a_snapshot_and_names_bad_input() {
     assert!(h > 250 && h < 400, "{h}");
     let (ok, said, err) = plot(&snap, "velocity", &["--window", "0.2,0.6,0.05,0.2"]);
     assert!(ok && said.contains("velocity"), "{err}");
+    // a range and a window that start below zero
+    let (ok, said, err) = plot(
+        &snap,
+        "vorticity",
+        &["--range", "-6,6", "--window", "-0.1,0.6,0,0.2"],
+    );
+    assert!(ok && said.contains("from -6"), "{said} {err}");
     // a .pvtp over the piece reads the same particles
     let pvtp = out.join("one.pvtp");
     std::fs::write(

@@ -23,10 +23,10 @@ pub struct PlotFieldArgs {
     /// The colour scale's limits LO,HI (default: ±the 99th percentile of |value| over the
     /// particles drawn for a field of both signs, else its 1st to 99th percentile: a few
     /// splashing particles do not set the scale; beyond it the colours saturate).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     range: Option<Vec<f64>>,
     /// The region drawn, X0,X1,Y0,Y1 in metres (default: every particle).
-    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
     window: Option<Vec<f64>>,
     /// Image width in pixels (the height follows the region's aspect).
     #[arg(long, default_value_t = 1600, value_parser = clap::value_parser!(u32).range(300..=10000))]
