@@ -756,25 +756,19 @@ fn no_slip_plate_stream_is_bitwise_serial_on_1_2_3_ranks() {
         .replace(from[1], "wall = \"no_slip\"");
     let sc = tmp("no_slip_stream.toml");
     std::fs::write(&sc, text).unwrap();
-    let args = [
-        "--end-time",
-        "0.3",
-        "--probe-every",
-        "10",
-        "--rebalance",
-        "13",
-    ];
-    let serial = run(0, 1, &sc, "no_slip_serial.txt", &args);
-    for ranks in [1, 2, 3] {
-        let m = run(ranks, 1, &sc, &format!("no_slip_{ranks}.txt"), &args);
-        assert_same(&serial, &m, &format!("no-slip plate stream, {ranks} ranks"));
-    }
+    plate_scene_is_bitwise_serial(&sc, "no_slip", "no-slip plate stream", &[1, 2, 3]);
 }
 
-/// A plate scene over 0.3 s, rebalanced every 13 steps: every particle's bits, dt and the
-/// probes after every 10th step on 2 and 3 ranks are the serial run's.
+/// A plate scene (relative to the repository) over 0.3 s, rebalanced every 13 steps: every
+/// particle's bits, dt and the probes after every 10th step on 2 and 3 ranks are the
+/// serial run's.
 fn plate_scene_is_bitwise_serial_on_2_and_3_ranks(scene: &str, tag: &str, what: &str) {
-    let sc = Path::new(ROOT).join(scene);
+    plate_scene_is_bitwise_serial(&Path::new(ROOT).join(scene), tag, what, &[2, 3]);
+}
+
+/// The scene `sc` over 0.3 s, rebalanced every 13 steps, on each of `ranks`: every
+/// particle's bits, dt and the probes after every 10th step are the serial run's.
+fn plate_scene_is_bitwise_serial(sc: &Path, tag: &str, what: &str, ranks: &[usize]) {
     let args = [
         "--end-time",
         "0.3",
@@ -783,9 +777,9 @@ fn plate_scene_is_bitwise_serial_on_2_and_3_ranks(scene: &str, tag: &str, what: 
         "--rebalance",
         "13",
     ];
-    let serial = run(0, 1, &sc, &format!("{tag}_serial.txt"), &args);
-    for ranks in [2, 3] {
-        let m = run(ranks, 1, &sc, &format!("{tag}_{ranks}.txt"), &args);
+    let serial = run(0, 1, sc, &format!("{tag}_serial.txt"), &args);
+    for &ranks in ranks {
+        let m = run(ranks, 1, sc, &format!("{tag}_{ranks}.txt"), &args);
         assert_same(&serial, &m, &format!("{what}, {ranks} ranks"));
     }
 }
