@@ -36,7 +36,7 @@ impl<const D: usize> Solver<D> {
         if parallel {
             self.comm.max_f64(&mut values);
         }
-        nb.set_plate_nodes(&values, self.pp.mass);
+        nb.set_plate_nodes(&self.walls, &values, self.pp.mass);
     }
 
     /// Per plate, the `force` probe's columns: the force (x, y) and moment, the pressure's

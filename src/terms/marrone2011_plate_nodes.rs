@@ -81,8 +81,7 @@ impl<const D: usize> Neighborhood<D> {
         let mut su = Vect::<D>::zeros();
         self.grid.for_each_range(&m, |a, b| {
             for slot in a..b {
-                let t = self.tags[slot];
-                if t >= 2 {
+                if self.tags[slot] >= 2 {
                     continue;
                 }
                 let src = self.source(slot);
@@ -90,11 +89,7 @@ impl<const D: usize> Neighborhood<D> {
                 if r2 >= s2 {
                     continue;
                 }
-                let seen = if t == 0 {
-                    1.0
-                } else {
-                    self.plates.weight(&m, 1, &src.x, 1)
-                };
+                let seen = self.seen_from_mirror(&m, slot, &src.x);
                 if seen == 0.0 {
                     continue;
                 }
@@ -134,12 +129,7 @@ impl<const D: usize> Neighborhood<D> {
             return *u;
         };
         let m = g.mirror;
-        let tags = &self.tags;
-        let seen = |slot: usize, x: &Vect<D>| match tags[slot] {
-            0 => 1.0,
-            1 => plates.weight(&m, 1, x, 1),
-            _ => 0.0,
-        };
+        let seen = |slot: usize, x: &Vect<D>| self.seen_from_mirror(&m, slot, x);
         let um = crate::vorticity::velocity_and_gradient(self, kernel, &m, seen)
             .map_or(*u, |(um, _)| um);
         Vect::from_fn(|k, _| {
@@ -151,9 +141,27 @@ impl<const D: usize> Neighborhood<D> {
         })
     }
 
-    /// Writes the plate nodes' states (`plate_node_values`, complete) into their slots.
-    pub fn set_plate_nodes(&mut self, values: &[f64], mass: f64) {
-        let w = values.len() / self.node_slot.len().max(1);
+    /// How much a node's mirror point `m` sees the source in `slot` at `x`: wholly a fluid
+    /// particle, a halo particle or wall ghost by the plates' visibility cut, a plate
+    /// node not at all. Both readings of a node (`read_node`, `node_viscous_velocity`)
+    /// see through it.
+    fn seen_from_mirror(&self, m: &Vect<D>, slot: usize, x: &Vect<D>) -> f64 {
+        match self.tags[slot] {
+            0 => 1.0,
+            1 => self.plates.weight(m, 1, x, 1),
+            _ => 0.0,
+        }
+    }
+
+    /// Writes the plate nodes' states (`plate_node_values` over `walls`, complete) into
+    /// their slots.
+    pub fn set_plate_nodes(&mut self, walls: &Walls<D>, values: &[f64], mass: f64) {
+        let w = self.node_values(walls);
+        assert_eq!(
+            values.len(),
+            self.node_slot.len() * w,
+            "a plate node state per node"
+        );
         let st = self.stride;
         for (n, &s) in self.node_slot.iter().enumerate() {
             let o = &values[n * w..(n + 1) * w];
@@ -180,6 +188,6 @@ impl<const D: usize> Neighborhood<D> {
             return;
         }
         let v = self.plate_node_values(walls, kernel, eos, mass, |_| true);
-        self.set_plate_nodes(&v, mass);
+        self.set_plate_nodes(walls, &v, mass);
     }
 }
