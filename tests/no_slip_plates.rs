@@ -9,6 +9,9 @@
 
 use houle::{Scene, Simulation};
 
+#[path = "common/still_tank.rs"]
+mod still_tank;
+
 const NU: f64 = 1e-6;
 const U: f64 = 2.5e-5;
 /// The plate's thickness (m).
@@ -227,40 +230,13 @@ fn a_still_tank_with_a_no_slip_plate_stays_still() {
         "name = \"plate\"\nwall = \"no_slip\"\n",
     );
     let mut sim = Simulation::from_toml_str(&text).unwrap();
-    let (g, depth) = (9.81f64, 0.2);
-    let v_ref = (g * depth).sqrt();
-    let rho_g = 1000.0 * g;
-    let probes =
-        [("p_top", 0.05), ("p_bot", 0.06)].map(|(n, d)| (sim.probe_index(n).unwrap(), rho_g * d));
-    let (mut worst_v, mut worst_p, mut worst_f) = (0.0f64, 0.0f64, 0.0f64);
-    let buoyancy = rho_g * 0.01 * 0.25;
-    for k in 1..=40 {
-        sim.advance(0.05 * k as f64).unwrap();
-        let v = sim.velocities();
-        let vmax = v.chunks(2).map(|c| c[0].hypot(c[1])).fold(0.0, f64::max);
-        worst_v = worst_v.max(vmax / v_ref);
-        let values = sim.probe_values();
-        for (i, p_ref) in probes {
-            worst_p = worst_p.max((values[i] - p_ref).abs() / (rho_g * depth));
-        }
+    let buoyancy = 1000.0 * 9.81 * 0.01 * 0.25;
+    let mut worst_f = 0.0f64;
+    still_tank::assert_still_for_2_s(&mut sim, |sim| {
         let [_, (viscous, _)] = sim.plate_force_parts("plate").unwrap();
         worst_f = worst_f.max(viscous[0].hypot(viscous[1]) / buoyancy);
-    }
-    println!(
-        "worst over 2 s: speed {:.2} % of sqrt(gH), face pressure {:.2} % of rho g H, viscous force {worst_f:.2e} of the buoyancy",
-        100.0 * worst_v,
-        100.0 * worst_p
-    );
-    assert!(
-        worst_v < 0.02,
-        "a particle moved at {:.2} % of sqrt(g H)",
-        100.0 * worst_v
-    );
-    assert!(
-        worst_p < 0.02,
-        "a face pressure off by {:.2} %",
-        100.0 * worst_p
-    );
+    });
+    println!("worst over 2 s: a viscous force of {worst_f:.2e} of the buoyancy");
     assert!(
         worst_f < 1e-3,
         "a viscous force of {worst_f:.2e} of the buoyancy in still water"

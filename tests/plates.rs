@@ -12,6 +12,9 @@
 use houle::scene::Scene;
 use houle::simulation::Simulation;
 
+#[path = "common/still_tank.rs"]
+mod still_tank;
+
 fn still_tank() -> String {
     std::fs::read_to_string(concat!(
         env!("CARGO_MANIFEST_DIR"),
@@ -167,40 +170,7 @@ fn the_force_on_a_plate_in_hydrostatic_water_is_its_buoyancy() {
 fn a_still_tank_with_a_plate_stays_still_for_2_s() {
     let scene = Scene::from_toml_str(&still_tank()).unwrap();
     let mut sim = Simulation::new(scene).unwrap();
-    let (g, depth) = (9.81f64, 0.2);
-    let v_ref = (g * depth).sqrt();
-    let rho_g = sim.scene().fluid.rest_density * g;
-    let probes = [("p_top", 0.05), ("p_bot", 0.06)]
-        .map(|(n, d)| (n, sim.probe_index(n).unwrap(), rho_g * d));
-    let (mut worst_v, mut worst_p) = (0.0f64, 0.0f64);
-    for k in 1..=40 {
-        sim.advance(0.05 * k as f64).unwrap();
-        let v = sim.velocities();
-        let vmax = v
-            .chunks(2)
-            .map(|c| (c[0] * c[0] + c[1] * c[1]).sqrt())
-            .fold(0.0, f64::max);
-        worst_v = worst_v.max(vmax / v_ref);
-        let values = sim.probe_values();
-        for (_, i, p_ref) in probes {
-            worst_p = worst_p.max((values[i] - p_ref).abs() / (rho_g * depth));
-        }
-    }
-    println!(
-        "worst over 2 s: speed {:.2} % of sqrt(gH), face pressure {:.2} % of rho g H",
-        100.0 * worst_v,
-        100.0 * worst_p
-    );
-    assert!(
-        worst_v < 0.02,
-        "a particle moved at {:.2} % of sqrt(g H)",
-        100.0 * worst_v
-    );
-    assert!(
-        worst_p < 0.02,
-        "a face pressure off by {:.2} %",
-        100.0 * worst_p
-    );
+    still_tank::assert_still_for_2_s(&mut sim, |_| {});
 }
 
 /// A plate one dx thick in water at rest at a uniform pressure, nothing else
